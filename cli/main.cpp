@@ -1,0 +1,48 @@
+// The cavern command: dispatches to the subcommands (frustum, replay, render).
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "Commands.h"
+#include "cavern/base/Error.h"
+
+namespace {
+
+void usage(std::FILE* out) {
+  std::fprintf(out,
+               "cavern: a stereoscopic, viewer-centred software renderer for CAVEs and tracked displays\n"
+               "\n"
+               "usage: cavern <command> [options]     (cavern <command> --help for its options)\n"
+               "\n"
+               "commands:\n"
+               "  replay    render a recorded head track on every wall and eye (the main job)\n"
+               "  render    render one frame (colour, depth, id AOVs) for one head pose\n"
+               "  frustum   print the per-wall, per-eye off-axis projection for one head pose\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    usage(args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  const std::string cmd = args[0];
+  args.erase(args.begin());
+  try {
+    if (cmd == "frustum") return cavern::cli::frustumCommand(args);
+    if (cmd == "replay") return cavern::cli::replayCommand(args);
+    if (cmd == "render") return cavern::cli::renderCommand(args);
+    std::fprintf(stderr, "cavern: unknown command '%s'\n\n", cmd.c_str());
+    usage(stderr);
+    return 2;
+  } catch (const cavern::Error& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}

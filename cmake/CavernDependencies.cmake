@@ -1,0 +1,18 @@
+# Finds cavern's Debian-packaged dependencies (scripts/install-deps.sh installs them all).
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+# OpenImageIO's CMake config is broken on Debian 12; its pkg-config file works.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
+pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+find_package(glfw3 3.3 REQUIRED)
+if(CAVERN_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(CAVERN_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+find_package(MPI COMPONENTS CXX)

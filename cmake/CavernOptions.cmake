@@ -1,0 +1,29 @@
+# Compiler flags shared by every cavern target: warnings, reproducible floating point, sanitizers.
+add_library(cavern_options INTERFACE)
+target_compile_options(cavern_options INTERFACE
+  -Wall -Wextra
+  # Results must be bit-identical across machines and processes: no fused multiply-add contraction.
+  -ffp-contract=off
+  $<$<BOOL:${CAVERN_WERROR}>:-Werror>)
+if(CAVERN_SANITIZE)
+  target_compile_options(cavern_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(cavern_options INTERFACE -fsanitize=address,undefined)
+endif()
+find_package(Threads REQUIRED)
+target_link_libraries(cavern_options INTERFACE Threads::Threads)
+
+# cavern_module(name SOURCES... ) : one static library per module, sources globbed from its folder.
+function(cavern_module name dir)
+  file(GLOB _src CONFIGURE_DEPENDS ${dir}/*.cpp)
+  list(FILTER _src EXCLUDE REGEX "_test\\.cpp$")
+  if(NOT _src)
+    # A module whose sources have not landed yet still configures (keeps main building).
+    set(_src ${CMAKE_CURRENT_BINARY_DIR}/${name}_empty.cpp)
+    file(WRITE ${_src} "// ${name}: no sources yet\n")
+  endif()
+  add_library(${name} STATIC ${_src})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/engine/include PRIVATE ${dir})
+  target_link_libraries(${name} PRIVATE cavern_options)
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()

@@ -1,0 +1,7 @@
+# demos/: small programs that use cavern as a library, one file each.
+file(GLOB _demo_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(_src ${_demo_src})
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(demo_${_name} ${_src})
+  target_link_libraries(demo_${_name} PRIVATE cavern_display cavern_frame cavern_present cavern_scene cavern_trackers cavern_options)
+endforeach()

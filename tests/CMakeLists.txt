@@ -1,0 +1,40 @@
+# tests/: unit tests mirror engine/<module> (tests/unit/<module>/*_test.cpp -> test_<module>),
+# plus the independent ground truth, end-to-end and stress tests.
+
+# The independent long-double ground truth links nothing from engine/ (only the standard library).
+file(GLOB _gt_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/groundtruth/*.cpp)
+add_library(cavern_groundtruth STATIC ${_gt_src})
+target_include_directories(cavern_groundtruth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/groundtruth)
+target_link_libraries(cavern_groundtruth PRIVATE cavern_options)
+
+set(CAVERN_TEST_DEFS
+  CAVERN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CAVERN_CLI="$<TARGET_FILE:cavern>")
+
+# cavern_test_suite(name folder libs...)
+function(cavern_test_suite name folder)
+  file(GLOB _src CONFIGURE_DEPENDS ${folder}/*_test.cpp ${folder}/*_support.cpp)
+  if(NOT _src)
+    return()
+  endif()
+  add_executable(${name} ${_src})
+  target_link_libraries(${name} PRIVATE ${ARGN} cavern_options GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${folder})
+  target_compile_definitions(${name} PRIVATE ${CAVERN_TEST_DEFS})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "unit")
+endfunction()
+
+cavern_test_suite(test_base ${CMAKE_CURRENT_SOURCE_DIR}/unit/base cavern_base)
+cavern_test_suite(test_math ${CMAKE_CURRENT_SOURCE_DIR}/unit/math cavern_math)
+cavern_test_suite(test_display ${CMAKE_CURRENT_SOURCE_DIR}/unit/display cavern_display cavern_groundtruth)
+cavern_test_suite(test_scene ${CMAKE_CURRENT_SOURCE_DIR}/unit/scene cavern_scene)
+cavern_test_suite(test_raster ${CMAKE_CURRENT_SOURCE_DIR}/unit/raster cavern_raster cavern_groundtruth)
+cavern_test_suite(test_frame ${CMAKE_CURRENT_SOURCE_DIR}/unit/frame cavern_frame cavern_groundtruth)
+cavern_test_suite(test_present ${CMAKE_CURRENT_SOURCE_DIR}/unit/present cavern_present)
+cavern_test_suite(test_trackers ${CMAKE_CURRENT_SOURCE_DIR}/unit/trackers cavern_trackers)
+cavern_test_suite(test_accuracy ${CMAKE_CURRENT_SOURCE_DIR}/accuracy cavern_frame cavern_groundtruth)
+cavern_test_suite(test_e2e ${CMAKE_CURRENT_SOURCE_DIR}/e2e cavern_present cavern_trackers cavern_groundtruth PkgConfig::OIIO)
+if(TARGET test_e2e)
+  add_dependencies(test_e2e cavern)
+endif()

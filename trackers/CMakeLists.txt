@@ -1,0 +1,11 @@
+# trackers/: pose sources (recorded-track replay, devices). Depends on base and math only;
+# never on the rasterizer, the scene or the display modules.
+file(GLOB _tracker_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+list(FILTER _tracker_src EXCLUDE REGEX "_test\\.cpp$")
+if(NOT _tracker_src)
+  set(_tracker_src ${CMAKE_CURRENT_BINARY_DIR}/cavern_trackers_empty.cpp)
+  file(WRITE ${_tracker_src} "// cavern_trackers: no sources yet\n")
+endif()
+add_library(cavern_trackers STATIC ${_tracker_src})
+target_include_directories(cavern_trackers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(cavern_trackers PUBLIC cavern_base cavern_math PRIVATE cavern_options)
