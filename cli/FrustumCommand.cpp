@@ -6,7 +6,7 @@
 #include "Args.h"
 #include "Commands.h"
 #include "Resources.h"
-#include "cavern/base/NumberFormat.h"
+#include "cavern/base/Format.h"
 #include "cavern/display/Projection.h"
 
 namespace cavern::cli {
@@ -42,16 +42,6 @@ std::string jsonMatrix(const Mat4d& m) {
   return jsonArray(v, 16);
 }
 
-std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') { o += '\\'; o += c; }
-    else if (static_cast<unsigned char>(c) < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); o += b; }
-    else o += c;
-  }
-  return o + "\"";
-}
-
 }  // namespace
 
 int frustumCommand(const std::vector<std::string>& argv) {
@@ -71,7 +61,7 @@ int frustumCommand(const std::vector<std::string>& argv) {
     for (size_t w = 0; w < cfg.walls.size(); ++w) {
       const WallConfig& wall = cfg.walls[w];
       const Screen screen = cfg.screenInRoom(wall, head);
-      out += (w ? ", " : "") + std::string("{\"name\": ") + jsonString(wall.name) + ", \"eyes\": [";
+      out += (w ? ", " : "") + std::string("{\"name\": ") + jsonQuoted(wall.name) + ", \"eyes\": [";
       bool first = true;
       for (Eye e : viewer.eyes.eyes()) {
         const Vec3d eye = viewer.eyeInRoom(e);

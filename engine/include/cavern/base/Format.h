@@ -1,7 +1,8 @@
-// Formats numbers for machine-readable output: round-trip precision, 17 significant digits.
+// Formats numbers and strings for machine-readable output (JSON, CSV) and human-readable tables.
 #pragma once
 
 #include <string>
+#include <string_view>
 
 namespace cavern {
 
@@ -10,5 +11,8 @@ std::string formatRoundTrip(double v);
 
 // Fixed-point with the given number of decimals, for human-readable tables.
 std::string formatFixed(double v, int decimals);
+
+// s as a JSON string literal, quotes included, with escapes.
+std::string jsonQuoted(std::string_view s);
 
 }  // namespace cavern
