@@ -70,10 +70,19 @@ enum class ShadingMode : uint8_t {
 struct View {
   Mat4f clipFromEye{1.0f};  // reversed-Z, infinite far; x/w, y/w in [-1,1] across the viewport
   int width = 0;            // viewport, pixels; pixel (0,0) is the top-left, centres at +0.5
-  int height = 0;
+  int height = 0;           // (1..MAX_VIEWPORT_PX each, else nothing is drawn)
   Lights lights;
   Vec4f clearColour{0.0f, 0.0f, 0.0f, 1.0f};  // linear
   ShadingMode mode = ShadingMode::Lit;
+  bool writeSurface = false;  // Lit mode: also fill Target::surface (visible surface per pixel)
+};
+
+// The visible surface at one pixel centre, perspective-correctly interpolated (Target::surface).
+// Background pixels are all zero (test Target::id against NO_PRIMITIVE).
+struct SurfaceSample {
+  Vec3f eyePosition{0.0f};  // eye frame, metres; its length is the Euclidean distance to the eye
+  Vec3f eyeNormal{0.0f};    // eye frame, unit, facing the viewer side that was rendered
+  Vec2f uv{0.0f};           // texture coordinates (0 when the draw has none)
 };
 
 // Render target for one view. Colour is sRGB-encoded RGBA8 (R in the low byte).
@@ -83,15 +92,25 @@ struct Target {
   std::vector<uint32_t> colour;  // width*height, row 0 = top
   std::vector<float> depth;      // reversed-Z (n/w): 0 = background / infinitely far
   std::vector<uint32_t> id;      // primitive id, NO_PRIMITIVE where empty
-  std::vector<uint32_t> count;   // CoverageCount mode only
+  std::vector<uint32_t> count;   // CoverageCount mode only (empty otherwise)
+  std::vector<SurfaceSample> surface;  // View::writeSurface only (empty otherwise)
 
+  // Sets the size and sizes colour, depth and id to w*h (contents unspecified until rendered).
   void resize(int w, int h);
 };
 
+// What one render did; Rasterizer::render adds its counts to the caller's Stats.
 struct Stats {
-  uint64_t drawsIn = 0, drawsCulled = 0;
-  uint64_t trianglesIn = 0, trianglesBackfacing = 0, trianglesOutside = 0, trianglesClipped = 0;
-  uint64_t trianglesRasterized = 0, fragmentsShaded = 0;
+  uint64_t drawsIn = 0;              // draws passed to render
+  uint64_t drawsCulled = 0;          // bounding sphere outside a frustum plane: not looked at further
+  uint64_t drawsInvalid = 0;         // skipped: null arrays, index >= vertexCount, non-finite data
+  uint64_t trianglesIn = 0;          // triangles of the draws that were neither culled nor invalid
+  uint64_t trianglesBackfacing = 0;  // culled as back faces (Lit mode, single-sided materials)
+  uint64_t trianglesOutside = 0;     // entirely outside one frustum plane (or clipped away)
+  uint64_t trianglesClipped = 0;     // needed clipping against the near or guard-band planes
+  uint64_t trianglesDegenerate = 0;  // zero area after snapping (or clipped to slivers)
+  uint64_t trianglesRasterized = 0;  // reached scan conversion with at least one pixel-sized part
+  uint64_t fragmentsShaded = 0;      // Lit: fragments that passed the depth test; else covered samples
 };
 
 }  // namespace cavern::raster

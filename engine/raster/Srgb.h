@@ -1,0 +1,16 @@
+// Linear-light to sRGB 8-bit encoding: the exact sRGB curve, rounded to the nearest code.
+#pragma once
+
+#include <cstdint>
+
+#include "cavern/math/Types.h"
+
+namespace cavern::raster {
+
+// round(255 * srgb(clamp(linear, 0, 1))); NaN encodes as 0.
+uint8_t encodeSrgb8(float linear) noexcept;
+
+// R, G, B sRGB-encoded, alpha linear (round(255 a)); R in the low byte.
+uint32_t packSrgba8(const Vec4f& linear) noexcept;
+
+}  // namespace cavern::raster

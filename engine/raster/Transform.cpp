@@ -1,0 +1,58 @@
+// Transform stage: model-frame vertices to eye and clip frames (float), normals to the eye frame.
+#include "Transform.h"
+
+#include <cmath>
+
+namespace cavern::raster {
+
+uint32_t computeOutcode(const Vec4f& clip, const ViewConstants& view) noexcept {
+  const double x = clip.x, y = clip.y, z = clip.z, w = clip.w;
+  uint32_t code = 0;
+  for (int plane = 0; plane < CLIP_PLANE_COUNT; ++plane)
+    if (clipPlaneDistance(plane, x, y, z, w, view) < 0.0) code |= 1u << plane;
+  if (w + x < 0.0) code |= OUT_LEFT;
+  if (w - x < 0.0) code |= OUT_RIGHT;
+  if (w + y < 0.0) code |= OUT_BOTTOM;
+  if (w - y < 0.0) code |= OUT_TOP;
+  return code;
+}
+
+namespace {
+
+bool finite(float a) noexcept { return std::isfinite(a); }
+
+}  // namespace
+
+bool transformVertices(const DrawItem& draw, const ViewConstants& view, TransformedVertex* out) noexcept {
+  const Mat4f& eyeFromModel = draw.eyeFromModel;
+  const Mat4f& clipFromEye = view.clipFromEye;
+  const Mat3f& normalFromModel = draw.eyeNormalFromModel;
+  bool ok = true;
+  for (uint32_t i = 0; i < draw.vertexCount; ++i) {
+    const float* p = draw.positions + 3 * size_t(i);
+    const Vec4f eye = eyeFromModel * Vec4f(p[0], p[1], p[2], 1.0f);
+    const Vec4f clip = clipFromEye * Vec4f(eye.x, eye.y, eye.z, 1.0f);
+    TransformedVertex& v = out[i];
+    v.clip = clip;
+    v.eyePosition = Vec3f(eye);
+    if (draw.normals) {
+      const float* n = draw.normals + 3 * size_t(i);
+      v.eyeNormal = normalFromModel * Vec3f(n[0], n[1], n[2]);
+    } else {
+      v.eyeNormal = Vec3f(0.0f);
+    }
+    if (draw.uvs) {
+      const float* t = draw.uvs + 2 * size_t(i);
+      v.uv = Vec2f(t[0], t[1]);
+    } else {
+      v.uv = Vec2f(0.0f);
+    }
+    ok &= finite(clip.x) & finite(clip.y) & finite(clip.z) & finite(clip.w) & finite(eye.x) &
+          finite(eye.y) & finite(eye.z) & finite(v.eyeNormal.x) & finite(v.eyeNormal.y) &
+          finite(v.eyeNormal.z) & finite(v.uv.x) & finite(v.uv.y);
+    v.outcode = computeOutcode(clip, view);
+  }
+  return ok;
+}
+
+}  // namespace cavern::raster

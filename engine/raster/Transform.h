@@ -1,0 +1,15 @@
+// Transform stage: model-frame vertices to eye and clip frames (float), normals to the eye frame.
+#pragma once
+
+#include "PipelineTypes.h"
+
+namespace cavern::raster {
+
+// Computes the outcode bits of a clip-space position (in double, exactly as the clipper does).
+uint32_t computeOutcode(const Vec4f& clip, const ViewConstants& view) noexcept;
+
+// Transforms all vertexCount vertices of draw: eye = eyeFromModel * p, clip = clipFromEye * eye,
+// applied separately in float. Returns false when any result (or normal, uv) is not finite.
+bool transformVertices(const DrawItem& draw, const ViewConstants& view, TransformedVertex* out) noexcept;
+
+}  // namespace cavern::raster
