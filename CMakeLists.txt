@@ -37,3 +37,6 @@ add_subdirectory(demos)
 if(CAVERN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+if(CAVERN_BUILD_BENCH AND CAVERN_BUILD_TESTS)
+  add_subdirectory(bench)  # uses the test ground truth
+endif()
