@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "cavern/raster/VertexTransform.h"
+
 namespace cavern::raster {
 
 uint32_t computeOutcode(const Vec4f& clip, const ViewConstants& view) noexcept {
@@ -30,8 +32,9 @@ bool transformVertices(const DrawItem& draw, const ViewConstants& view, Transfor
   bool ok = true;
   for (uint32_t i = 0; i < draw.vertexCount; ++i) {
     const float* p = draw.positions + 3 * size_t(i);
-    const Vec4f eye = eyeFromModel * Vec4f(p[0], p[1], p[2], 1.0f);
-    const Vec4f clip = clipFromEye * Vec4f(eye.x, eye.y, eye.z, 1.0f);
+    // The public per-vertex path (VertexTransform.h), so accuracy tests measure this code.
+    const Vec4f eye = eyeFromModelPoint(eyeFromModel, Vec3f(p[0], p[1], p[2]));
+    const Vec4f clip = clipFromEyePoint(clipFromEye, eye);
     TransformedVertex& v = out[i];
     v.clip = clip;
     v.eyePosition = Vec3f(eye);
