@@ -12,7 +12,10 @@ struct PoseSample {
   double time = 0.0;  // seconds on the source's clock at which the pose is wanted
   Pose pose;          // the source's pose (head pose in the room frame for head tracks)
   bool valid = false; // false: no good pose yet (nothing received, or all samples rejected)
-  double age = 0.0;   // seconds between `time` and the newest measurement the pose is built from
+  // Seconds between `time` and the measurement the pose is built from (>= 0). Live sources: the
+  // newest measurement. Replay: the nearest of the recorded samples interpolated (0 exactly on a
+  // sample, time - last sample beyond the end).
+  double age = 0.0;
 };
 
 struct PoseSourceStats {
