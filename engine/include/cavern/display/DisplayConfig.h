@@ -60,6 +60,7 @@ struct DisplayConfig {
   ViewerConfig viewer;
   std::vector<WallConfig> walls; // in file order
   std::vector<std::string> notes;  // repairs and assumptions made while loading, for logs
+  std::string description;       // the config's optional free-text description
 
   // The wall's screen in the room frame for the given head pose (head-attached walls move).
   Screen screenInRoom(const WallConfig& w, const Pose& roomFromHead) const noexcept {
@@ -77,5 +78,12 @@ struct LoadOptions {
 DisplayConfig loadDisplayConfig(const std::filesystem::path& file, const LoadOptions& opts = {});
 // The same from text already in memory; `name` is used as the file name in messages.
 DisplayConfig parseDisplayConfig(const std::string& text, const std::string& name, const LoadOptions& opts = {});
+
+// Writes `cfg` as cavern display JSON version 1: units "m", every wall by all four corners
+// (upper_right = lower_right + upper_left - lower_left), eyes as positions (no "ipd"), numbers
+// with 17 significant digits. parseDisplayConfig(writeDisplayConfigJson(c)) reproduces c's name,
+// description, up axis, viewer and walls (names, outputs, pixels, attachment, screens) bit for
+// bit; what describes the reading (file, notes, residuals, source, sourceUnits) is the new read's.
+std::string writeDisplayConfigJson(const DisplayConfig& cfg);
 
 }  // namespace cavern
