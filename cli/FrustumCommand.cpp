@@ -6,6 +6,7 @@
 #include "Args.h"
 #include "Commands.h"
 #include "Resources.h"
+#include "cavern/base/Error.h"
 #include "cavern/base/Format.h"
 #include "cavern/display/Projection.h"
 

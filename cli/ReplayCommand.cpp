@@ -1,8 +1,216 @@
-// `cavern replay`: placeholder until foundation part 2 lands (reports that it is not available).
+// `cavern replay`: the main job. Replays a head track on every wall and eye, deterministically.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "Args.h"
 #include "Commands.h"
+#include "Embedded.h"
+#include "Resources.h"
+#include "SceneArgs.h"
 #include "cavern/base/Error.h"
+#include "cavern/base/Format.h"
+#include "cavern/frame/FrameRenderer.h"
+#include "cavern/present/ContactSheet.h"
+#include "cavern/present/ImageWriter.h"
+#include "cavern/trackers/ReplaySource.h"
 
 namespace cavern::cli {
-int replayCommand(const std::vector<std::string>&) { throw Error("cavern replay: not available in this build yet"); }
-int renderCommand(const std::vector<std::string>&) { throw Error("cavern render: not available in this build yet"); }
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* HELP_HEAD =
+    "usage: cavern replay [--display FILE] [--scene FILE] [--track FILE] [--frames N | --seconds S]\n"
+    "                     [--rate HZ] [--images all|every:K|none] [--out DIR] [--threads N]\n"
+    "\n"
+    "Replays a recorded head track: frame k uses the track at t = k / rate (a frame clock, not the\n"
+    "wall clock), renders every wall and eye, and writes to DIR:\n"
+    "  frame_NNNNN_<wall>_<eye>.png  the frames asked for by --images\n"
+    "  contact_sheet.png             every wall and eye of one frame (--contact-frame), labelled\n"
+    "  frames.csv                    per frame: render time per wall and eye, total, over budget\n"
+    "  summary.json                  frame time p50/p95/p99/max (ms), share of frames over 1/rate\n"
+    "Images are bit-identical between runs (timings naturally are not).\n"
+    "\n"
+    "  --display FILE   display configuration (default: the shipped display_configs/cave4.json)\n";
+const char* HELP_TAIL =
+    "  --track FILE     head track CSV (default: the shipped trackers/data/default_track.csv)\n"
+    "  --frames N       number of frames (default: the whole track)\n"
+    "  --seconds S      replay S seconds of the track instead\n"
+    "  --rate HZ        frame rate of the frame clock (default: the display's rate_hz, 90)\n"
+    "  --images MODE    all, every:K (every K-th frame) or none (default: every:<rate>, one per second)\n"
+    "  --contact-frame K  frame shown in contact_sheet.png (default 0)\n"
+    "  --out DIR        output folder (default: replay_out), created if missing\n"
+    "  --threads N      worker threads for views (default 2; 0 renders inline)\n"
+    "  --quiet          no progress line\n";
+
+HeadTrack loadTrack(const std::optional<std::string>& file) {
+  if (file) return loadHeadTrack(*file);
+  if (auto p = findResource("trackers/data/default_track.csv")) return loadHeadTrack(*p);
+  const std::string_view text = embeddedDefaultTrack();
+  if (text.empty()) throw Error("no default head track in this build; give one with --track FILE");
+  return parseHeadTrack(std::string(text), "<embedded trackers/data/default_track.csv>");
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  // Nearest-rank percentile.
+  size_t rank = static_cast<size_t>(std::ceil(p / 100.0 * v.size()));
+  rank = std::clamp<size_t>(rank, 1, v.size());
+  return v[rank - 1];
+}
+
+std::string frameName(long k) {
+  char b[32];
+  std::snprintf(b, sizeof b, "frame_%05ld", k);
+  return b;
+}
+
+}  // namespace
+
+int replayCommand(const std::vector<std::string>& argv) {
+  std::vector<std::string> valueOpts = {"display", "track", "frames", "seconds", "rate", "images", "out",
+                                        "threads", "contact-frame"};
+  valueOpts.insert(valueOpts.end(), SCENE_VALUE_OPTIONS.begin(), SCENE_VALUE_OPTIONS.end());
+  std::vector<std::string> flagOpts = {"help", "quiet"};
+  flagOpts.insert(flagOpts.end(), SCENE_FLAG_OPTIONS.begin(), SCENE_FLAG_OPTIONS.end());
+  Args args(argv, valueOpts, flagOpts, "replay");
+  if (args.flag("help")) {
+    std::fputs(HELP_HEAD, stdout);
+    std::fputs(SCENE_OPTIONS_HELP, stdout);
+    std::fputs(HELP_TAIL, stdout);
+    return 0;
+  }
+  if (!args.positional().empty())
+    throw Error("cavern replay: unexpected argument '" + args.positional()[0] + "' (see cavern replay --help)");
+  if (args.has("frames") && args.has("seconds"))
+    throw Error("cavern replay: give --frames or --seconds, not both");
+
+  const DisplayConfig display = loadDisplayOrDefault(args.value("display"));
+  for (const std::string& n : display.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
+  const Scene scene = loadSceneFromArgs(args, display);
+  HeadTrack track = loadTrack(args.value("track"));
+  for (const std::string& w : track.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  if (track.up != display.up) track = track.withUp(display.up);
+  ReplaySource source(std::move(track));
+
+  const double rate = args.number("rate", display.viewer.rateHz);
+  if (!(rate > 0) || rate > 10000) throw Error("cavern replay: --rate must be between 0 and 10000 Hz");
+  long frames = 0;
+  if (args.has("frames")) {
+    frames = args.integer("frames", 0);
+    if (frames < 1) throw Error("cavern replay: --frames must be at least 1");
+  } else {
+    const double seconds = args.number("seconds", source.track().duration());
+    if (!(seconds >= 0)) throw Error("cavern replay: --seconds must be >= 0");
+    frames = static_cast<long>(std::floor(seconds * rate + 1e-9)) + 1;
+  }
+  long every = std::max(1L, std::lround(rate));
+  bool allImages = false, noImages = false;
+  const std::string imagesMode = args.valueOr("images", "every:" + std::to_string(every));
+  if (imagesMode == "all") allImages = true;
+  else if (imagesMode == "none") noImages = true;
+  else if (imagesMode.rfind("every:", 0) == 0) {
+    try {
+      every = std::stol(imagesMode.substr(6));
+    } catch (const std::exception&) { every = 0; }
+    if (every < 1) throw Error("cavern replay: --images every:K needs a positive integer K, got '" + imagesMode + "'");
+  } else {
+    throw Error("cavern replay: --images must be all, every:K or none, got '" + imagesMode + "'");
+  }
+  const long contactFrame = args.integer("contact-frame", 0);
+  if (contactFrame < 0 || contactFrame >= frames)
+    throw Error("cavern replay: --contact-frame must be in [0, " + std::to_string(frames - 1) + "]");
+  const int threads = static_cast<int>(args.integer("threads", 2));
+  if (threads < 0 || threads > 64) throw Error("cavern replay: --threads must be in [0, 64]");
+  const fs::path out = args.valueOr("out", "replay_out");
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw Error("cannot create output folder " + out.string() + ": " + ec.message());
+
+  FrameRenderer renderer(display, scene, FrameRendererOptions{threads});
+  Frame frame;
+  const double budgetMs = 1000.0 / rate;
+  std::vector<double> frameMs;
+  frameMs.reserve(frames);
+  std::vector<long> late;
+  long imagesWritten = 0;
+  const bool progress = !args.flag("quiet") && isatty(STDERR_FILENO);
+
+  std::ofstream csv(out / "frames.csv");
+  if (!csv) throw Error("cannot write " + (out / "frames.csv").string());
+  csv << "frame,t_s";
+  const std::vector<Eye> eyes = display.viewer.eyes.eyes();
+  for (const WallConfig& w : display.walls)
+    for (Eye e : eyes) csv << "," << w.output << "_" << eyeName(e) << "_ms";
+  csv << ",total_ms,over_budget\n";
+
+  std::fprintf(stderr, "cavern replay: %s (%zu walls x %zu eyes), scene %s (%u triangles), track %s; %ld frames at %g Hz -> %s\n",
+               display.name.c_str(), display.walls.size(), eyes.size(), scene.source.c_str(), scene.primitiveCount(),
+               source.track().file.c_str(), frames, rate, out.string().c_str());
+  for (long k = 0; k < frames; ++k) {
+    const double t = static_cast<double>(k) / rate;
+    const PoseSample sample = source.sample(t);
+    renderer.render(sample.pose, frame);
+    frameMs.push_back(frame.renderMs);
+    const bool over = frame.renderMs > budgetMs;
+    if (over) late.push_back(k);
+    csv << k << "," << formatRoundTrip(t);
+    for (const WallEyeView& v : frame.views) csv << "," << formatFixed(v.renderMs, 4);
+    csv << "," << formatFixed(frame.renderMs, 4) << "," << (over ? 1 : 0) << "\n";
+
+    if (!noImages && (allImages || k % every == 0)) {
+      for (const WallEyeView& v : frame.views) {
+        const std::string name =
+            frameName(k) + "_" + display.walls[v.wall].output + "_" + std::string(eyeName(v.eye)) + ".png";
+        writeColourPng(out / name, v.target);
+        ++imagesWritten;
+      }
+    }
+    if (k == contactFrame) {
+      std::vector<ContactSheetTile> tiles;
+      for (const WallEyeView& v : frame.views)
+        tiles.push_back({&v.target, display.walls[v.wall].output + " / " + std::string(eyeName(v.eye)) +
+                                        (v.view.visible ? "" : " (not visible)")});
+      char title[160];
+      std::snprintf(title, sizeof title, "cavern replay  %s  frame %ld  t = %.3f s", display.name.c_str(), k, t);
+      writePng(out / "contact_sheet.png", makeContactSheet(tiles, static_cast<int>(eyes.size()), 320, title));
+    }
+    if (progress && (k % 10 == 0 || k == frames - 1))
+      std::fprintf(stderr, "\r  frame %ld/%ld  t = %.2f s  %.1f ms/frame  late %zu   ", k + 1, frames, t,
+                   frame.renderMs, late.size());
+  }
+  if (progress) std::fprintf(stderr, "\n");
+  csv.close();
+
+  const double p50 = percentile(frameMs, 50), p95 = percentile(frameMs, 95), p99 = percentile(frameMs, 99);
+  const double maxMs = frameMs.empty() ? 0.0 : *std::max_element(frameMs.begin(), frameMs.end());
+  const double share = frames ? static_cast<double>(late.size()) / frames : 0.0;
+  std::ofstream js(out / "summary.json");
+  js << "{\n  \"frames\": " << frames << ",\n  \"walls\": " << display.walls.size() << ",\n  \"eyes\": " << eyes.size()
+     << ",\n  \"rate_hz\": " << formatRoundTrip(rate) << ",\n  \"budget_ms\": " << formatRoundTrip(budgetMs)
+     << ",\n  \"frame_ms\": {\"p50\": " << formatRoundTrip(p50) << ", \"p95\": " << formatRoundTrip(p95)
+     << ", \"p99\": " << formatRoundTrip(p99) << ", \"max\": " << formatRoundTrip(maxMs) << "},\n"
+     << "  \"frames_over_budget\": " << late.size() << ",\n  \"share_over_budget\": " << formatRoundTrip(share)
+     << ",\n  \"threads\": " << threads << ",\n  \"images_written\": " << imagesWritten
+     << ",\n  \"display\": " << jsonQuoted(display.file) << ",\n  \"track\": " << jsonQuoted(source.track().file)
+     << ",\n  \"scene\": " << jsonQuoted(scene.source) << "\n}\n";
+  js.close();
+  std::printf("%ld frames, %zu views each: frame time p50 %.2f ms, p95 %.2f ms, p99 %.2f ms, max %.2f ms\n", frames,
+              frame.views.size(), p50, p95, p99, maxMs);
+  std::printf("%zu of %ld frames (%.1f %%) missed the %.2f ms budget of %g Hz%s\n", late.size(), frames, 100.0 * share,
+              budgetMs, rate, late.empty() ? "" : " (see frames.csv, column over_budget)");
+  std::printf("wrote %ld images, contact_sheet.png, frames.csv, summary.json to %s\n", imagesWritten,
+              out.string().c_str());
+  return 0;
+}
+
 }  // namespace cavern::cli
