@@ -2,15 +2,15 @@
 #include "Srgb.h"
 
 #include <array>
+#include <bit>
 #include <cmath>
 
 namespace cavern::raster {
 
 namespace {
 
-// thresholds[k] = the linear value whose sRGB encoding is (k + 0.5) / 255, k = 0..254, so the
-// code of c is the number of thresholds <= c (found by binary search; a 256th entry of +inf
-// pads the table to a power of two).
+// thresholds[k] = the linear value whose sRGB encoding is (k + 0.5) / 255, k = 0..254: the code
+// of c is the number of thresholds <= c. A 256th entry of +inf ends the table.
 std::array<float, 256> makeThresholds() {
   std::array<float, 256> t{};
   for (int k = 0; k < 255; ++k) {
@@ -24,14 +24,36 @@ std::array<float, 256> makeThresholds() {
 
 const std::array<float, 256> THRESHOLDS = makeThresholds();
 
+// A first guess indexed by a float's exponent and top MANTISSA_BITS mantissa bits, for floats in
+// [2^-13, 1) (below 2^-13 every code is 0: the first threshold is 1.5e-4). Within one bucket
+// the code rises by at most one (steepest: 0.88 codes per bucket just below 1, 0.8 at the end
+// of the linear segment), so one comparison with the next threshold completes it.
+constexpr int MANTISSA_BITS = 7;
+constexpr uint32_t LOWEST_BITS = 114u << 23;  // 2^-13
+constexpr uint32_t ONE_BITS = 127u << 23;     // 1.0f
+constexpr size_t GUESS_COUNT = (ONE_BITS - LOWEST_BITS) >> (23 - MANTISSA_BITS);
+
+std::array<uint8_t, GUESS_COUNT> makeGuesses() {
+  std::array<uint8_t, GUESS_COUNT> g{};
+  for (size_t i = 0; i < GUESS_COUNT; ++i) {
+    const float lower = std::bit_cast<float>(LOWEST_BITS + (uint32_t(i) << (23 - MANTISSA_BITS)));
+    int code = 0;
+    while (THRESHOLDS[size_t(code)] <= lower) ++code;
+    g[i] = uint8_t(code);
+  }
+  return g;
+}
+
+const std::array<uint8_t, GUESS_COUNT> GUESSES = makeGuesses();
+
 }  // namespace
 
 uint8_t encodeSrgb8(float linear) noexcept {
-  if (!(linear > 0.0f)) return 0;  // also NaN
-  int k = 0;
-  for (int step = 128; step >= 1; step >>= 1)
-    if (linear >= THRESHOLDS[size_t(k + step - 1)]) k += step;
-  return uint8_t(k);
+  if (!(linear >= std::bit_cast<float>(LOWEST_BITS))) return 0;  // also NaN
+  if (linear >= 1.0f) return 255;
+  const uint32_t bits = std::bit_cast<uint32_t>(linear);
+  const int guess = GUESSES[(bits - LOWEST_BITS) >> (23 - MANTISSA_BITS)];
+  return uint8_t(guess + (linear >= THRESHOLDS[size_t(guess)] ? 1 : 0));
 }
 
 uint32_t packSrgba8(const Vec4f& c) noexcept {
