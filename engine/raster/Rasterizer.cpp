@@ -154,10 +154,13 @@ public:
       ++mStats.trianglesOutside;
       return;
     }
-    bool any = false;
+    bool any = false, anyDegenerate = false;
     for (int i = 1; i + 1 < count; ++i) {
       const SetupResult r = setupTriangle(poly[0], poly[i], poly[i + 1], screenSign, mView, mSetup);
-      if (r != SetupResult::Ok) continue;
+      if (r != SetupResult::Ok) {
+        anyDegenerate |= r != SetupResult::NoSamples;
+        continue;
+      }
       mSetup.primitiveId = primitiveId;
       mSetup.backFacing = screenSign != mFrontSign;
       rasterize();
@@ -165,7 +168,7 @@ public:
     }
     if (any)
       ++mStats.trianglesRasterized;
-    else
+    else if (anyDegenerate)
       ++mStats.trianglesDegenerate;
   }
 
@@ -213,11 +216,7 @@ void addStats(Stats& to, const Stats& s) noexcept {
   to.fragmentsShaded += s.fragmentsShaded;
 }
 
-}  // namespace
-
-void Rasterizer::render(const View& view, std::span<const DrawItem> draws, Target& target, Stats* stats) {
-  Stats s;
-  s.drawsIn = draws.size();
+void renderView(const View& view, std::span<const DrawItem> draws, Target& target, Stats& s) {
   const bool viewportValid = view.width >= 1 && view.width <= MAX_VIEWPORT_PX && view.height >= 1 &&
                              view.height <= MAX_VIEWPORT_PX;
   if (!viewportValid) {
@@ -225,14 +224,12 @@ void Rasterizer::render(const View& view, std::span<const DrawItem> draws, Targe
     target.count.clear();
     target.surface.clear();
     s.drawsInvalid = draws.size();
-    if (stats) addStats(*stats, s);
     return;
   }
   const ViewConstants constants = makeViewConstants(view);
   clearTarget(view, constants, target);
   if (!isFinite(view.clipFromEye)) {
     s.drawsInvalid = draws.size();
-    if (stats) addStats(*stats, s);
     return;
   }
 
@@ -269,6 +266,21 @@ void Rasterizer::render(const View& view, std::span<const DrawItem> draws, Targe
     const ShadeContext shade = makeShadeContext(view.lights, draw.material, draw.uvs != nullptr);
     DrawContext context(constants, draw, vertices.data(), buffers, shade, s);
     for (uint32_t i = 0; i < draw.triangleCount; ++i) context.triangle(i);
+  }
+}
+
+}  // namespace
+
+void Rasterizer::render(const View& view, std::span<const DrawItem> draws, Target& target, Stats* stats) {
+  Stats s;
+  s.drawsIn = draws.size();
+  try {
+    renderView(view, draws, target, s);
+  } catch (...) {
+    // Only allocation can throw (target or scratch memory): report every draw as not drawn.
+    s = Stats{};
+    s.drawsIn = draws.size();
+    s.drawsInvalid = draws.size();
   }
   if (stats) addStats(*stats, s);
 }
