@@ -70,6 +70,9 @@ struct Scene {
   std::vector<Instance> instances;
   SceneLights lights;
   Vec4f background{0.02f, 0.02f, 0.03f, 1.0f};  // linear
+  // What the loader skipped or repaired (points/lines skipped, normals repaired, extensions
+  // ignored, ...), one line each, for the CLI to print; empty for a clean file.
+  std::vector<std::string> notes;
 
   uint32_t primitiveCount() const noexcept;  // triangles drawn (instances x triangles)
   Aabb roomBounds() const noexcept;
