@@ -360,7 +360,13 @@ void drawTopView(Rgb8Image& img, const DisplayConfig& cfg, const LayoutDrawingOp
     for (int k = 0; k < 4; ++k) cv.line(px(w.corners[k]), px(w.corners[(k + 1) % 4]), LAYOUT_OUTLINE_WIDTH_PX, w.colour);
   }
 
-  // The default head, to scale: skull, nose, eyes, gaze.
+  // Caption first, so that the labels keep clear of it.
+  const std::string rName = axisName(map.imageRight), dName = axisName(map.imageDown);
+  texts.push_back({12, y0 + 22.0, "top view, looking down " + axisName(-up) + ": " + rName + " to the right, " + dName +
+                                      " down",
+                   CAPTION_SIZE, CAPTION_COLOUR, false});
+
+  // The default head, to scale: skull, eyes, gaze.
   const HeadGlyph h = headGlyph(cfg);
   const Vec2d skull = px(h.skullCentre), eyeMid = px(h.eyeMid);
   const double r = std::max(5.0, LAYOUT_HEAD_RADIUS_M * map.scale);
@@ -402,15 +408,11 @@ void drawTopView(Rgb8Image& img, const DisplayConfig& cfg, const LayoutDrawingOp
     }
     label.gap = 8.0;
     label.avoid = true;
-    label.clip = {4, y0 + 30, panelW - 4, y1 - 4};
+    label.clip = {4, y0 + 4, panelW - 4, y1 - 4};
     texts.push_back(label);
   }
 
   // Caption, scale bar, axes.
-  const std::string rName = axisName(map.imageRight), dName = axisName(map.imageDown);
-  texts.push_back({12, y0 + 22.0, "top view, looking down " + axisName(-up) + ": " + rName + " to the right, " + dName +
-                                      " down",
-                   CAPTION_SIZE, CAPTION_COLOUR, false});
   const double bar = niceScaleLength(map.scale, 160.0);
   const Vec2d b0(16, y1 - 14.0), b1(16 + bar * map.scale, y1 - 14.0);
   cv.line(b0, b1, 2.0, TEXT_COLOUR);
@@ -493,6 +495,9 @@ void drawPerspective(Rgb8Image& img, const DisplayConfig& cfg, const LayoutDrawi
     cv.polygon(q, c, alpha);
   };
 
+  texts.push_back({x0 + 12.0, y0 + 22.0, "perspective, from behind and above the default head (arrows: wall normals, gaze)",
+                   CAPTION_SIZE, CAPTION_COLOUR, false});
+
   // Room axes: at the origin when it is near the display, else as a compass in the corner.
   const bool originNear = glm::length(target) <= 1.2 * radius;
   const double axisLen = 0.15 * radius;
@@ -527,7 +532,7 @@ void drawPerspective(Rgb8Image& img, const DisplayConfig& cfg, const LayoutDrawi
       auto ps = cam.project(h.skullCentre);
       if (!ps) continue;
       const double r = std::max(4.0, cam.focal * LAYOUT_HEAD_RADIUS_M / cam.depth(h.skullCentre));
-      cv.disc(*ps, r, HEAD_FILL);
+      cv.disc(*ps, r, HEAD_FILL, 0.6);  // translucent: what is in front of the eyes shows through
       cv.ring(*ps, r, 1.5, HEAD_LINE);
       const double eyeR = std::max(1.5, 0.08 * r);
       if (auto pl = cam.project(h.leftEye)) cv.disc(*pl, eyeR, HEAD_LINE);
@@ -538,7 +543,7 @@ void drawPerspective(Rgb8Image& img, const DisplayConfig& cfg, const LayoutDrawi
       label.away = Vec2d(-0.8, -0.6);
       label.gap = r + 4;
       label.avoid = true;
-      label.clip = {x0 + 4, y0 + 30, x1 - 4, y1 - 4};
+      label.clip = {x0 + 4, y0 + 4, x1 - 4, y1 - 4};
       texts.push_back(label);
       continue;
     }
@@ -553,12 +558,10 @@ void drawPerspective(Rgb8Image& img, const DisplayConfig& cfg, const LayoutDrawi
     if (pc) {
       TextItem label{pc->x, pc->y - 12.0, cfg.walls[i].name, LABEL_SIZE, darker(w.colour, 0.55), true};
       label.avoid = true;
-      label.clip = {x0 + 4, y0 + 30, x1 - 4, y1 - 4};
+      label.clip = {x0 + 4, y0 + 4, x1 - 4, y1 - 4};
       texts.push_back(label);
     }
   }
-  texts.push_back({x0 + 12.0, y0 + 22.0, "perspective, from behind and above the default head (arrows: wall normals, gaze)",
-                   CAPTION_SIZE, CAPTION_COLOUR, false});
 }
 
 }  // namespace
