@@ -174,7 +174,14 @@ DisplayConfig importDisplayConfig(const std::filesystem::path& file, const Impor
 }
 
 DisplayConfig loadAnyDisplayConfig(const std::filesystem::path& file, const ImportOptions& opts) {
-  return importDisplayConfig(file, opts);
+  const std::string text = import::readTextFile(file);
+  const std::optional<SiteFormat> format = opts.format ? opts.format : detectSiteFormat(file, text);
+  if (format == SiteFormat::Cavern) {
+    LoadOptions lo;
+    lo.cornerToleranceMm = opts.cornerToleranceMm;
+    return loadDisplayConfig(file, lo);
+  }
+  return importDisplayConfigText(text, file, opts);
 }
 
 }  // namespace cavern
