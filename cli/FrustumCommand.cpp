@@ -8,6 +8,7 @@
 #include "Resources.h"
 #include "cavern/base/Error.h"
 #include "cavern/base/Format.h"
+#include "cavern/base/Json.h"
 #include "cavern/display/Projection.h"
 
 namespace cavern::cli {
@@ -31,7 +32,7 @@ std::string jsonArray(const double* v, int n) {
   std::string s = "[";
   for (int i = 0; i < n; ++i) {
     if (i) s += ", ";
-    s += formatRoundTrip(v[i]);
+    s += jsonNumber(v[i]);
   }
   return s + "]";
 }
@@ -62,7 +63,7 @@ int frustumCommand(const std::vector<std::string>& argv) {
     for (size_t w = 0; w < cfg.walls.size(); ++w) {
       const WallConfig& wall = cfg.walls[w];
       const Screen screen = cfg.screenInRoom(wall, head);
-      out += (w ? ", " : "") + std::string("{\"name\": ") + jsonQuoted(wall.name) + ", \"eyes\": [";
+      out += (w ? ", " : "") + std::string("{\"name\": ") + jsonQuote(wall.name) + ", \"eyes\": [";
       bool first = true;
       for (Eye e : viewer.eyes.eyes()) {
         const Vec3d eye = viewer.eyeInRoom(e);
@@ -72,9 +73,9 @@ int frustumCommand(const std::vector<std::string>& argv) {
         first = false;
         out += "{\"eye\": \"" + std::string(eyeName(e)) + "\", \"position\": " + jsonArray(pos, 3) +
                ", \"eyeFromRoom\": " + jsonMatrix(v.eyeFromRoom) + ", \"clipFromEye\": " + jsonMatrix(v.clipFromEye) +
-               ", \"l\": " + formatRoundTrip(v.left) + ", \"r\": " + formatRoundTrip(v.right) +
-               ", \"b\": " + formatRoundTrip(v.bottom) + ", \"t\": " + formatRoundTrip(v.top) +
-               ", \"near\": " + formatRoundTrip(v.nearPlane) + ", \"visible\": " + (v.visible ? "true" : "false") + "}";
+               ", \"l\": " + jsonNumber(v.left) + ", \"r\": " + jsonNumber(v.right) +
+               ", \"b\": " + jsonNumber(v.bottom) + ", \"t\": " + jsonNumber(v.top) +
+               ", \"near\": " + jsonNumber(v.nearPlane) + ", \"visible\": " + (v.visible ? "true" : "false") + "}";
       }
       out += "]}";
     }

@@ -16,6 +16,7 @@
 #include "SceneArgs.h"
 #include "cavern/base/Error.h"
 #include "cavern/base/Format.h"
+#include "cavern/base/Json.h"
 #include "cavern/frame/FrameRenderer.h"
 #include "cavern/present/ContactSheet.h"
 #include "cavern/present/ImageWriter.h"
@@ -163,7 +164,7 @@ int replayCommand(const std::vector<std::string>& argv) {
     frameMs.push_back(frame.renderMs);
     const bool over = frame.renderMs > budgetMs;
     if (over) late.push_back(k);
-    csv << k << "," << formatRoundTrip(t);
+    csv << k << "," << jsonNumber(t);
     for (const WallEyeView& v : frame.views) csv << "," << formatFixed(v.renderMs, 4);
     csv << "," << formatFixed(frame.renderMs, 4) << "," << (over ? 1 : 0) << "\n";
 
@@ -196,13 +197,13 @@ int replayCommand(const std::vector<std::string>& argv) {
   const double share = frames ? static_cast<double>(late.size()) / frames : 0.0;
   std::ofstream js(out / "summary.json");
   js << "{\n  \"frames\": " << frames << ",\n  \"walls\": " << display.walls.size() << ",\n  \"eyes\": " << eyes.size()
-     << ",\n  \"rate_hz\": " << formatRoundTrip(rate) << ",\n  \"budget_ms\": " << formatRoundTrip(budgetMs)
-     << ",\n  \"frame_ms\": {\"p50\": " << formatRoundTrip(p50) << ", \"p95\": " << formatRoundTrip(p95)
-     << ", \"p99\": " << formatRoundTrip(p99) << ", \"max\": " << formatRoundTrip(maxMs) << "},\n"
-     << "  \"frames_over_budget\": " << late.size() << ",\n  \"share_over_budget\": " << formatRoundTrip(share)
+     << ",\n  \"rate_hz\": " << jsonNumber(rate) << ",\n  \"budget_ms\": " << jsonNumber(budgetMs)
+     << ",\n  \"frame_ms\": {\"p50\": " << jsonNumber(p50) << ", \"p95\": " << jsonNumber(p95)
+     << ", \"p99\": " << jsonNumber(p99) << ", \"max\": " << jsonNumber(maxMs) << "},\n"
+     << "  \"frames_over_budget\": " << late.size() << ",\n  \"share_over_budget\": " << jsonNumber(share)
      << ",\n  \"threads\": " << threads << ",\n  \"images_written\": " << imagesWritten
-     << ",\n  \"display\": " << jsonQuoted(display.file) << ",\n  \"track\": " << jsonQuoted(source.track().file)
-     << ",\n  \"scene\": " << jsonQuoted(scene.source) << "\n}\n";
+     << ",\n  \"display\": " << jsonQuote(display.file) << ",\n  \"track\": " << jsonQuote(source.track().file)
+     << ",\n  \"scene\": " << jsonQuote(scene.source) << "\n}\n";
   js.close();
   std::printf("%ld frames, %zu views each: frame time p50 %.2f ms, p95 %.2f ms, p99 %.2f ms, max %.2f ms\n", frames,
               frame.views.size(), p50, p95, p99, maxMs);

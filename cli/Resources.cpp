@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "Embedded.h"
+#include "cavern/display/DisplayImport.h"
 
 namespace cavern::cli {
 
@@ -31,7 +32,7 @@ std::optional<fs::path> findResource(const std::string& relative) {
 }
 
 DisplayConfig loadDisplayOrDefault(const std::optional<std::string>& file) {
-  if (file) return loadDisplayConfig(*file);
+  if (file) return loadAnyDisplayConfig(*file);  // cavern JSON or any supported site format
   if (auto p = findResource("display_configs/cave4.json")) return loadDisplayConfig(*p);
   return parseDisplayConfig(std::string(embeddedCave4Json()), "<embedded display_configs/cave4.json>");
 }

@@ -13,7 +13,8 @@ namespace cavern::cli {
 // parent folders, in ../share/cavern, and in the source tree the binary was built from.
 std::optional<std::filesystem::path> findResource(const std::string& relative);
 
-// The display config named by --display, or the shipped cave4.json (from disk, else embedded).
+// The display config named by --display (cavern JSON or a site format, by extension or content),
+// or the shipped cave4.json (from disk, else embedded).
 DisplayConfig loadDisplayOrDefault(const std::optional<std::string>& file);
 
 }  // namespace cavern::cli

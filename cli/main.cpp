@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "CheckDisplayCommand.h"
 #include "Commands.h"
+#include "ImportCommand.h"
 #include "cavern/base/Error.h"
 
 namespace {
@@ -18,7 +20,10 @@ void usage(std::FILE* out) {
                "commands:\n"
                "  replay    render a recorded head track on every wall and eye (the main job)\n"
                "  render    render one frame (colour, depth, id AOVs) for one head pose\n"
-               "  frustum   print the per-wall, per-eye off-axis projection for one head pose\n");
+               "  frustum   print the per-wall, per-eye off-axis projection for one head pose\n"
+               "  import    convert a site's display configuration (ParaView, VR Juggler, Vrui, SGCT,\n"
+               "            OpenCOVER, MinVR, Equalizer) to cavern JSON\n"
+               "  check-display  print a display's walls, seams and residuals and draw its layout (PNG)\n");
 }
 
 }  // namespace
@@ -35,6 +40,8 @@ int main(int argc, char** argv) {
     if (cmd == "frustum") return cavern::cli::frustumCommand(args);
     if (cmd == "replay") return cavern::cli::replayCommand(args);
     if (cmd == "render") return cavern::cli::renderCommand(args);
+    if (cmd == "import") return cavern::cli::importCommand(args);
+    if (cmd == "check-display") return cavern::cli::checkDisplayCommand(args);
     std::fprintf(stderr, "cavern: unknown command '%s'\n\n", cmd.c_str());
     usage(stderr);
     return 2;

@@ -10,7 +10,7 @@ cavern_module(cavern_display ${CMAKE_CURRENT_SOURCE_DIR}/display)
 target_link_libraries(cavern_display PUBLIC cavern_base cavern_math)
 
 cavern_module(cavern_scene ${CMAKE_CURRENT_SOURCE_DIR}/scene)
-target_link_libraries(cavern_scene PUBLIC cavern_base cavern_math PRIVATE TinyGLTF::TinyGLTF PkgConfig::OIIO)
+target_link_libraries(cavern_scene PUBLIC cavern_base cavern_math PRIVATE TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json)
 
 cavern_module(cavern_raster ${CMAKE_CURRENT_SOURCE_DIR}/raster)
 target_link_libraries(cavern_raster PUBLIC cavern_math)

@@ -1,18 +1,11 @@
-// Formats numbers and strings for machine-readable output (JSON, CSV) and human-readable tables.
+// Formats numbers for human-readable tables and CSV (JSON numbers and strings: cavern/base/Json.h).
 #pragma once
 
 #include <string>
-#include <string_view>
 
 namespace cavern {
 
-// "%.17g" of v; non-finite values become "null" (JSON has no Inf or NaN).
-std::string formatRoundTrip(double v);
-
-// Fixed-point with the given number of decimals, for human-readable tables.
+// Fixed-point with the given number of decimals.
 std::string formatFixed(double v, int decimals);
-
-// s as a JSON string literal, quotes included, with escapes.
-std::string jsonQuoted(std::string_view s);
 
 }  // namespace cavern
