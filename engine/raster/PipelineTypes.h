@@ -45,9 +45,10 @@ struct TransformedVertex {
 };
 
 // A vertex inside the clipper and triangle set-up (double: intersections must be reproducible).
+// Trivially constructible on purpose: the clipper's scratch arrays are not cleared per triangle.
 struct ClipVertex {
-  double x = 0, y = 0, z = 0, w = 0;  // clip frame
-  double varyings[VARYING_COUNT] = {};
+  double x, y, z, w;  // clip frame
+  double varyings[VARYING_COUNT];
 };
 
 // Everything the stages need to know about the view, derived once per render.

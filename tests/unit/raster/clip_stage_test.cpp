@@ -22,7 +22,7 @@ ViewConstants viewConstants(int width, int height) {
 // A clip-space vertex from float coordinates (as the transform stage produces), z = n, with
 // attributes (a0, a1, a2, 0, ...).
 ClipVertex vertex(float x, float y, float n, float w, double a0, double a1 = 0, double a2 = 0) {
-  ClipVertex v;
+  ClipVertex v{};
   v.x = x;
   v.y = y;
   v.z = n;
