@@ -224,12 +224,19 @@ TEST(Clip, EyeMicronsFromWall) {
     if (halfSize) {
       EXPECT_EQ(stats.trianglesClipped, 2u);
     }
-    const Target lit = render(makeView(W, H, ShadingMode::Lit, f.clipFromEye()), m);
+    DrawItem d = m.draw();
+    d.firstPrimitiveId = 40;  // ids of the original (unclipped) triangles: 40 and 41
+    Target lit;
+    Rasterizer().render(makeView(W, H, ShadingMode::Lit, f.clipFromEye()), std::span<const DrawItem>(&d, 1), lit);
+    size_t first = 0, second = 0;
     for (size_t i = 0; i < lit.depth.size(); ++i) {
       ASSERT_NEAR(lit.depth[i], 0.5, 1e-6);
-      ASSERT_NE(lit.id[i], NO_PRIMITIVE);
-      ASSERT_TRUE(std::isfinite(lit.depth[i]));
+      ASSERT_TRUE(lit.id[i] == 40 || lit.id[i] == 41);
+      first += lit.id[i] == 40;
+      second += lit.id[i] == 41;
     }
+    EXPECT_GT(first, size_t(W * H / 10));
+    EXPECT_GT(second, size_t(W * H / 10));
   }
 }
 
