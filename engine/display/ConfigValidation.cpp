@@ -33,6 +33,9 @@ struct Measured {
   double planarityMm = 0;
   Vec3d normal{0, 0, 1};
   double pitchMm = 0;  // the smaller of the two pixel pitches
+  // Default tolerance: one pixel at the wall's own pitch, and never more than one pixel at the
+  // reference pitch (1920 px across 3 m), the pitch every cavern pixel threshold is stated at.
+  double defaultToleranceMm() const noexcept { return std::min(pitchMm, REFERENCE_PITCH_MM); }
 };
 
 Measured measure(const Vec3d& ll, const Vec3d& lr, const Vec3d& ul, const std::optional<Vec3d>& ur,
@@ -97,11 +100,12 @@ CheckedWall checkWallCorners(const WallCorners& c, const WallCheckContext& ctx) 
   }
 
   Measured m = measure(ll, lr, ul, c.upperRight, ctx.pixelWidth, ctx.pixelHeight);
-  const double toleranceMm = ctx.toleranceMm.value_or(m.pitchMm);
+  const double toleranceMm = ctx.toleranceMm.value_or(m.defaultToleranceMm());
   const std::string toleranceText =
       ctx.toleranceMm ? "the tolerance of " + num(toleranceMm) + " mm (corner_tolerance_mm)"
-                      : "the tolerance of " + num(toleranceMm) + " mm (1 pixel at the wall's pitch; set "
-                        "\"corner_tolerance_mm\" to accept more)";
+                      : "the tolerance of " + num(toleranceMm) + " mm (1 pixel at the smaller of the wall's pitch, " +
+                            num(m.pitchMm) + " mm, and the reference pitch of 1.5625 mm, 1920 px across 3 m; set "
+                            "\"corner_tolerance_mm\" to accept more)";
 
   // 3. Facing: the normal vr x vu must point towards the viewer, or the wall would be mirrored.
   const double signedDistance = glm::dot(m.normal, ctx.viewerPoint - ll);
@@ -144,7 +148,7 @@ CheckedWall checkWallCorners(const WallCorners& c, const WallCheckContext& ctx) 
         if (!(glm::length(glm::cross(kx, ky)) / (kxl * kyl) >= MIN_CORNER_SINE)) continue;
         const Measured km = measure(k.ll, k.lr, k.ul, k.ur, ctx.pixelWidth, ctx.pixelHeight);
         if (!(glm::dot(km.normal, ctx.viewerPoint - k.ll) > MIN_EDGE_M)) continue;
-        const double tol = ctx.toleranceMm.value_or(km.pitchMm);
+        const double tol = ctx.toleranceMm.value_or(km.defaultToleranceMm());
         if (km.angleErrorMm > tol || (km.fourthMm && *km.fourthMm > tol)) continue;
         // Prefer the exchange that gives the most nearly square pixels (a rotated wall would not).
         const double aspect = std::abs(std::log((kxl / ctx.pixelWidth) / (kyl / ctx.pixelHeight)));
@@ -177,7 +181,8 @@ CheckedWall checkWallCorners(const WallCorners& c, const WallCheckContext& ctx) 
     std::string fourthText;
     if (m.fourthMm)
       fourthText = "upper_right is " + num(*m.fourthMm) + " mm (" + num(*m.fourthMm / m.pitchMm) +
-                   " px) from lower_right + upper_left - lower_left and " + num(m.planarityMm) +
+                   " px) from lower_right + upper_left - lower_left (" + num(*m.fourthMm / REFERENCE_PITCH_MM) +
+                   " px at the reference pitch of 1.5625 mm) and " + num(m.planarityMm) +
                    " mm from the plane of the other three corners";
     const std::string angleText = "the angle at lower_left is " + num(m.angleDeg, 9) + " degrees, " +
                                   num(m.angleErrorDeg) + " degrees from 90 = " + num(m.angleErrorMm) +

@@ -18,6 +18,8 @@ inline constexpr double MIN_CORNER_SINE = 1e-6;
 // Corners with |cos(angle at lower-left)| above this are orthonormalized (below it they are
 // a right angle to rounding and kept bit for bit, so a written config reads back identically).
 inline constexpr double REPAIR_MIN_COSINE = 1e-12;
+// The reference pixel pitch at which cavern states pixel thresholds: 1920 px across 3 m.
+inline constexpr double REFERENCE_PITCH_MM = 3000.0 / 1920.0;
 
 // Where one value came from: 1-based line and JSON pointer.
 struct ValueRef {
@@ -45,7 +47,7 @@ struct WallCheckContext {
   std::string viewerDescription;     // "the default head (viewer.default_head) at [...] m"
   std::string behindAdvice;          // what to do if the corners are right but the viewer is behind
   int pixelWidth = 1, pixelHeight = 1;
-  std::optional<double> toleranceMm; // accepted residual; empty: 1 pixel at the smaller pitch
+  std::optional<double> toleranceMm; // accepted residual; empty: 1 pixel at the smaller of the wall's pitch and REFERENCE_PITCH_MM
 };
 
 struct CheckedWall {

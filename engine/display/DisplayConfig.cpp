@@ -15,7 +15,8 @@
 //     "corner_tolerance_mm": 1.0,       optional, millimetres whatever "units" says: the largest
 //                                       accepted corner-angle error (as displacement of the far
 //                                       corner) and fourth-corner residual. Default: 1 pixel at the
-//                                       wall's pitch (the smaller of its x and y pitch).
+//                                       wall's pitch (the smaller of its x and y pitch), at most
+//                                       1.5625 mm (1 px at the reference pitch, 1920 px across 3 m).
 //                                       LoadOptions::cornerToleranceMm overrides it.
 //     "viewer": {                       optional; every field optional
 //       "ipd": 0.063,                   length > 0: rescales the eye positions about their midpoint
@@ -182,7 +183,7 @@ public:
       if (!(v > 0))
         fail(t->line, "/corner_tolerance_mm",
              "corner_tolerance_mm must be a positive number of millimetres, found " + t->text +
-                 "; leave it out for the default of 1 pixel at the wall's pitch");
+                 "; leave it out for the default of 1 pixel (the wall's pitch, at most 1.5625 mm)");
       mToleranceMm = v;
     }
     if (mOpts.cornerToleranceMm) {

@@ -213,30 +213,37 @@ TEST(AccuracyCalibration, ConfiguredToleranceInMillimetresReplacesOnePixel) {
   }
 }
 
-TEST(AccuracyCalibration, DefaultToleranceIsOnePixelAtTheWallsOwnPitch) {
-  // The reader's documented default (DisplayConfig.cpp): 1 px at the wall's own (smaller) pitch.
-  // cave4's 3 m / 1024 px walls: 2.93 mm. Residuals are reported in those pixels.
+TEST(AccuracyCalibration, DefaultToleranceIsOnePixelAtTheReferencePitchForCoarseWalls) {
+  // The reader's default: 1 px at the wall's own (smaller) pitch, but never more than 1 px at the
+  // reference pitch (1.5625 mm, 1920 px across 3 m) at which the issue states pixel thresholds.
+  // cave4's 3 m / 1024 px walls (2.93 mm pitch) therefore accept at most 1.5625 mm; residuals are
+  // reported in mm, in the wall's pixels and in reference pixels.
   std::mt19937_64 rng(5004);
-  const double pitchMm = 3000.0 / 1024.0;
-  for (double offMm : {2.8, 3.05}) {
+  const double pitchMm = 3000.0 / 1024.0, referenceMm = 3000.0 / 1920.0;
+  for (double offMm : {1.5, 1.65, 2.8}) {
     MeasuredWall m = randomFacingWall(rng);
     m.pixelsX = 1024;
     m.pixelsY = 768;
     *m.upperRight += offMm * 1e-3 * unitRandom(rng);
     const std::string text = displayJson({m}, HEAD);
-    if (offMm < pitchMm) {
+    if (offMm < referenceMm) {
       const DisplayConfig cfg = parseDisplayConfig(text, "cave4like.json");
       EXPECT_NEAR(*cfg.walls[0].residuals.fourthCornerPx, offMm / pitchMm, 1e-9);
       continue;
     }
     try {
       parseDisplayConfig(text, "cave4like.json");
-      ADD_FAILURE() << "accepted " << offMm << " mm at a " << pitchMm << " mm pitch";
+      ADD_FAILURE() << "accepted " << offMm << " mm, more than 1 px at the reference pitch";
     } catch (const InputError& e) {
       const auto got = findMmPx(e.problem(), "upper_right is ");
       ASSERT_TRUE(got) << e.what();
       EXPECT_NEAR(got->mm, offMm, 1e-5 * offMm);
       EXPECT_NEAR(got->px, offMm / pitchMm, 1e-5 * offMm);
+      const std::string p = e.problem();
+      const size_t at = p.find(" px at the reference pitch of 1.5625 mm");
+      ASSERT_NE(at, std::string::npos) << p;
+      const size_t start = p.rfind('(', at - 1) + 1;
+      EXPECT_NEAR(std::stod(p.substr(start, at - start)), offMm / referenceMm, 1e-5 * offMm) << p;
     }
   }
 }

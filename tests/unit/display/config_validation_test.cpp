@@ -525,7 +525,8 @@ TEST(ConfigValidation, NotARectangleReportsAngleFarCornerFourthCornerAndTheRight
   const InputError e = loadError(t);
   expectParts(e, "site/cave.json", lineOf(t, "\"upper_left\""), "/walls/0/corners/upper_left",
               {"not a rectangle", "degrees from 90", "mm at the far corner", "more than the tolerance of",
-               "1 pixel at the wall's pitch", "corner_tolerance_mm", "px) from lower_right + upper_left - lower_left",
+               "1 pixel at the smaller of the wall's pitch", "the reference pitch of 1.5625 mm, 1920 px across 3 m",
+               "corner_tolerance_mm", "px) from lower_right + upper_left - lower_left (",
                "mm from the plane of the other three corners", "upper_left would be [-1.5, 1.25000556, -1.5]",
                "upper_right [1.5, 1.25000556, -1.5] (m)"});
   const long double ll[3] = {-1.5L, -1, -1.5L}, lr[3] = {1.5L, -1, -1.5L}, ul[3] = {-1.495L, 1.25L, -1.5L},
@@ -535,9 +536,12 @@ TEST(ConfigValidation, NotARectangleReportsAngleFarCornerFourthCornerAndTheRight
   expectNear(grab(p, std::string("angle at lower_left is ") + NUM + " degrees"), r.angleDeg, 1e-8, "angle");
   expectNear(grab(p, std::string(NUM) + " degrees from 90"), r.angleErrorDeg, 1e-5, "angle error");
   expectNear(grab(p, std::string(NUM) + " mm at the far corner"), r.angleErrorMm, 1e-5, "far corner mm");
-  expectNear(grab(p, std::string("tolerance of ") + NUM + " mm"), r.pitchMm, 1e-5, "tolerance");
+  expectNear(grab(p, std::string("tolerance of ") + NUM + " mm"), std::min(r.pitchMm, 1.5625L), 1e-5, "tolerance");
+  expectNear(grab(p, std::string("smaller of the wall's pitch, ") + NUM + " mm"), r.pitchMm, 1e-5, "wall pitch");
   expectNear(grab(p, std::string("upper_right is ") + NUM + " mm"), r.fourthMm, 1e-5, "fourth corner mm");
   expectNear(grab(p, std::string("mm \\(") + NUM + " px\\)"), r.fourthPx, 1e-5, "fourth corner px");
+  expectNear(grab(p, std::string("lower_left \\(") + NUM + " px at the reference pitch"), r.fourthMm / 1.5625L, 1e-5,
+             "fourth corner px at the reference pitch");
   expectNear(grab(p, std::string("and ") + NUM + " mm from the plane"), r.planarityMm, 1e-5, "planarity");
   const std::array<double, 3> gotUl = grabVec(p, "upper_left would be ");
   const std::array<double, 3> gotUr = grabVec(p, "and upper_right ");
@@ -662,7 +666,8 @@ TEST(ConfigValidation, NoisyMeasuredCornersAreRepairedOrRejectedByTheirResiduals
     }
     const Residuals r = residuals(c[0], c[1], c[2], c[3], 1024, 768);
     const std::string t = config(cornerWall(text[0], text[1], text[2], text[3]));
-    const bool within = r.angleErrorMm <= r.pitchMm && r.fourthMm <= r.pitchMm;
+    const long double tol = std::min(r.pitchMm, 1.5625L);  // 1 px, at most 1 px at the reference pitch
+    const bool within = r.angleErrorMm <= tol && r.fourthMm <= tol;
     if (!within) {
       EXPECT_THROW(parseDisplayConfig(t, "t"), InputError);
       continue;

@@ -69,7 +69,8 @@ struct DisplayConfig {
 };
 
 struct LoadOptions {
-  // Accept a fourth-corner residual up to this many millimetres; default: 1 pixel at the wall's pitch.
+  // Accept a fourth-corner residual up to this many millimetres; default: 1 pixel at the
+  // wall's pitch, at most 1.5625 mm (1 px at the reference pitch of 1920 px across 3 m).
   std::optional<double> cornerToleranceMm;
 };
 
