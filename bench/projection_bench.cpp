@@ -6,9 +6,9 @@
 // Variants (all set up the view with cavern's double Kooima code, then differ in what they round):
 //   f32-composed-world  P*M*T composed in double, rounded once; float world-space vertices
 //   f32-eye-subtract    float world vertices minus a float eye, float M then float P
-//   engine-default      eyeFromModel = eyeFromRoom * roomFromModel in double, rounded per draw;
-//                       float model-local vertices; float clipFromEye applied separately
-//                       (the rasterizer's transform stage)
+//   engine-default      clipFromModel = clipFromEye * eyeFromRoom * roomFromModel in double
+//                       (eye subtracted first), rounded once per draw; float model-local
+//                       vertices (the rasterizer's transform stage, raster/VertexTransform.h)
 //   f64                 double throughout
 // Errors are in pixels at a pitch of 1.5625 mm (1920 px across 3 m) against the long-double
 // ray-plane ground truth (tests/groundtruth), which shares no code with the engine.
@@ -27,6 +27,7 @@
 #include "PlotPng.h"
 #include "cavern/display/Projection.h"
 #include "cavern/math/Quaternion.h"
+#include "cavern/raster/VertexTransform.h"
 
 using namespace cavern;
 
@@ -144,7 +145,7 @@ void measure(Variant var, const Sample& smp, std::vector<double>& errors) {
   const Mat3f rotF(Mat3d(v.eyeFromRoom));
   const Vec3f eyeF(smp.eye);
   for (const Model& m : smp.models) {
-    const Mat4f eyeFromModelF(v.eyeFromRoom * m.roomFromModel);
+    const Mat4f clipFromModelF(v.clipFromEye * (v.eyeFromRoom * m.roomFromModel));
     for (size_t i = 0; i < m.room.size(); ++i) {
       Vec4d clip;
       switch (var) {
@@ -154,11 +155,7 @@ void measure(Variant var, const Sample& smp, std::vector<double>& errors) {
           clip = Vec4d(clipFromEyeF * Vec4f(e, 1.0f));
           break;
         }
-        case ENGINE: {
-          const Vec4f e = eyeFromModelF * Vec4f(m.local[i], 1.0f);
-          clip = Vec4d(clipFromEyeF * Vec4f(e.x, e.y, e.z, 1.0f));
-          break;
-        }
+        case ENGINE: clip = Vec4d(raster::clipFromModelPoint(clipFromModelF, m.local[i])); break;
         default: clip = v.clipFromEye * (v.eyeFromRoom * Vec4d(m.room[i], 1.0)); break;
       }
       const Vec2d px = pixel(clip, wPx, hPx);
@@ -188,7 +185,7 @@ void timeVariant(Variant var, const Sample& smp, Result& r, int reps) {
         if (var == COMPOSED) acc += Mat4f(v.clipFromEye * v.eyeFromRoom)[3][0];
         else if (var == EYE_SUBTRACT) acc += Mat3f(Mat3d(v.eyeFromRoom))[0][0] + Mat4f(v.clipFromEye)[0][0];
         else if (var == ENGINE)
-          for (int k = 0; k < draws; ++k) acc += Mat4f(v.eyeFromRoom * roomFromModel)[3][k & 3];
+          for (int k = 0; k < draws; ++k) acc += Mat4f(v.clipFromEye * (v.eyeFromRoom * roomFromModel))[3][k & 3];
         else acc += v.clipFromEye[0][0];
         gSink = gSink + acc;
       },
@@ -197,7 +194,7 @@ void timeVariant(Variant var, const Sample& smp, Result& r, int reps) {
   const Mat4f clipFromEyeF(v.clipFromEye), clipFromRoomF(v.clipFromEye * v.eyeFromRoom);
   const Mat3f rotF(Mat3d(v.eyeFromRoom));
   const Vec3f eyeF(smp.eye);
-  const Mat4f eyeFromModelF(v.eyeFromRoom * roomFromModel);
+  const Mat4f clipFromModelF(v.clipFromEye * (v.eyeFromRoom * roomFromModel));
   const Mat4d clipFromRoomD = v.clipFromEye * v.eyeFromRoom;
   const size_t n = worldF.size();
   const double total = timeNs(
@@ -212,8 +209,7 @@ void timeVariant(Variant var, const Sample& smp, Result& r, int reps) {
             const Vec4f c = clipFromEyeF * Vec4f(rotF * (worldF[i] - eyeF), 1.0f);
             accF += c.x / c.w + c.y / c.w;
           } else if (var == ENGINE) {
-            const Vec4f e = eyeFromModelF * Vec4f(localF[i], 1.0f);
-            const Vec4f c = clipFromEyeF * Vec4f(e.x, e.y, e.z, 1.0f);
+            const Vec4f c = raster::clipFromModelPoint(clipFromModelF, localF[i]);
             accF += c.x / c.w + c.y / c.w;
           } else {
             const Vec4d c = clipFromRoomD * Vec4d(worldD[i], 1.0);

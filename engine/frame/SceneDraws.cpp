@@ -51,6 +51,7 @@ void SceneDraws::build(const ViewSpec& view, std::vector<raster::DrawItem>& out)
     // Double-precision composition: the eye is subtracted (inside eyeFromRoom) before rounding.
     const Mat4d eyeFromModel = view.eyeFromRoom * inst.roomFromModel;
     d.eyeFromModel = Mat4f(eyeFromModel);
+    d.clipFromModel = Mat4f(view.clipFromEye * eyeFromModel);  // one rounding of the double product
     const Mat3d linear(eyeFromModel);
     d.eyeNormalFromModel = Mat3f(glm::transpose(glm::inverse(linear)));
     d.mirrored = glm::determinant(linear) < 0.0;

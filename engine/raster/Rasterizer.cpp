@@ -60,7 +60,8 @@ bool finiteMatrix(const Mat3f& m) noexcept {
 bool drawHeaderValid(const DrawItem& d) noexcept {
   if (d.triangleCount == 0) return true;
   return d.positions != nullptr && d.indices != nullptr && d.vertexCount > 0 &&
-         isFinite(d.eyeFromModel) && (d.normals == nullptr || finiteMatrix(d.eyeNormalFromModel));
+         isFinite(d.eyeFromModel) && (!d.clipFromModel || isFinite(*d.clipFromModel)) &&
+         (d.normals == nullptr || finiteMatrix(d.eyeNormalFromModel));
 }
 
 bool indicesValid(const DrawItem& d) noexcept {

@@ -27,14 +27,14 @@ bool finite(float a) noexcept { return std::isfinite(a); }
 
 bool transformVertices(const DrawItem& draw, const ViewConstants& view, TransformedVertex* out) noexcept {
   const Mat4f& eyeFromModel = draw.eyeFromModel;
-  const Mat4f& clipFromEye = view.clipFromEye;
+  const Mat4f clipFromModel = drawClipFromModel(draw, view.clipFromEye);
   const Mat3f& normalFromModel = draw.eyeNormalFromModel;
   bool ok = true;
   for (uint32_t i = 0; i < draw.vertexCount; ++i) {
     const float* p = draw.positions + 3 * size_t(i);
     // The public per-vertex path (VertexTransform.h), so accuracy tests measure this code.
     const Vec4f eye = eyeFromModelPoint(eyeFromModel, Vec3f(p[0], p[1], p[2]));
-    const Vec4f clip = clipFromEyePoint(clipFromEye, eye);
+    const Vec4f clip = clipFromModelPoint(clipFromModel, Vec3f(p[0], p[1], p[2]));
     TransformedVertex& v = out[i];
     v.clip = clip;
     v.eyePosition = Vec3f(eye);

@@ -205,7 +205,7 @@ void FloatPath::build(const ViewSpec& view) {
 }
 
 Vec4f FloatPath::clip(std::size_t model, const Vec3f& p) const {
-  return raster::clipFromModelPoint(mDraws[model].eyeFromModel, mClipFromEye, p);
+  return raster::clipFromModelPoint(raster::drawClipFromModel(mDraws[model], mClipFromEye), p);
 }
 
 Vec4f FloatPath::eye(std::size_t model, const Vec3f& p) const {

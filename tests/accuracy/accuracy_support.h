@@ -121,7 +121,7 @@ double pixelError(const Vec2d& px, const GtPixel& truth);
 // The float path the rasterizer runs, fed exactly as a frame feeds it: a scene whose instances
 // are the measured models, turned into draws by SceneDraws (eyeFromModel = eyeFromRoom *
 // roomFromModel in double, rounded to float once per draw), clipFromEye rounded by rasterView,
-// then raster::clipFromModelPoint per vertex (eye = eyeFromModel p, clip = clipFromEye eye).
+// then raster::clipFromModelPoint per vertex (clip = clipFromModel p, the draw's double product).
 class FloatPath {
 public:
   explicit FloatPath(std::size_t models);
@@ -130,7 +130,7 @@ public:
 
   void setRoomFromModel(std::size_t model, const Mat4d& roomFromModel);
   void build(const ViewSpec& view);  // one frame's draws for this view
-  // raster::clipFromModelPoint with the draw's eyeFromModel and the view's clipFromEye.
+  // raster::clipFromModelPoint with the draw's clipFromModel (raster::drawClipFromModel).
   Vec4f clip(std::size_t model, const Vec3f& pointInModel) const;
   // raster::eyeFromModelPoint: the vertex in the eye frame, as the transform stage computes it.
   Vec4f eye(std::size_t model, const Vec3f& pointInModel) const;

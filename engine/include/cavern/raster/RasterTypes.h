@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "cavern/math/Types.h"
@@ -38,6 +39,9 @@ struct DrawItem {
   uint32_t triangleCount = 0;
   uint32_t firstPrimitiveId = 0;     // id-AOV value of triangle 0; triangle i gets first + i
   Mat4f eyeFromModel{1.0f};          // affine
+  // clipFromEye * eyeFromModel, multiplied in double by the caller (from its double set-up) and
+  // rounded once; empty: the rasterizer multiplies the float matrices in double itself.
+  std::optional<Mat4f> clipFromModel;
   Mat3f eyeNormalFromModel{1.0f};    // inverse transpose of eyeFromModel's linear part
   bool mirrored = false;             // det(eyeFromModel) < 0: front faces turn clockwise
   Vec3f boundsCentre{0.0f};          // bounding sphere, model frame
