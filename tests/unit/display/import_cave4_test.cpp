@@ -10,6 +10,8 @@
 #include "cavern/display/DisplayImport.h"
 #include "cavern/display/Projection.h"
 
+#include "import_test_support.h"
+
 namespace cavern {
 namespace {
 
@@ -55,18 +57,6 @@ const Frame FRAMES[] = {
 
 Vec3d toSource(const Frame& f, const Vec3d& p) { return f.rotation * p + f.translation; }
 
-void expectNear(const Vec3d& a, const Vec3d& b, double tol, const std::string& what) {
-  EXPECT_NEAR(a.x, b.x, tol) << what;
-  EXPECT_NEAR(a.y, b.y, tol) << what;
-  EXPECT_NEAR(a.z, b.z, tol) << what;
-}
-
-const WallConfig* findWall(const DisplayConfig& cfg, const std::string& name) {
-  for (const WallConfig& w : cfg.walls)
-    if (w.name == name) return &w;
-  return nullptr;
-}
-
 TEST(ImportCave4, EverySiteFormatGivesCave4sCornersWithin1e9) {
   for (const Frame& f : FRAMES) {
     SCOPED_TRACE(f.file);
@@ -75,7 +65,7 @@ TEST(ImportCave4, EverySiteFormatGivesCave4sCornersWithin1e9) {
     EXPECT_EQ(cfg.up, f.up);
     ASSERT_EQ(cfg.walls.size(), 4u);
     for (const Wall4& w : CAVE4) {
-      const WallConfig* got = findWall(cfg, w.name);
+      const WallConfig* got = wall(cfg, w.name);
       ASSERT_NE(got, nullptr) << w.name;
       EXPECT_FALSE(got->headAttached);
       const Vec3d ur = w.lr + (w.ul - w.ll);
@@ -96,7 +86,7 @@ TEST(ImportCave4, ShippedCave4JsonHasTheHandWrittenCorners) {
   EXPECT_EQ(cfg.sourceFormat, "cavern");
   ASSERT_EQ(cfg.walls.size(), 4u);
   for (const Wall4& w : CAVE4) {
-    const WallConfig* got = findWall(cfg, w.name);
+    const WallConfig* got = wall(cfg, w.name);
     ASSERT_NE(got, nullptr) << w.name;
     expectNear(got->screen.lowerLeft, w.ll, 0, w.name);
     expectNear(got->screen.lowerRight, w.lr, 0, w.name);
@@ -134,10 +124,10 @@ TEST(ImportCave4, OnePhysicalHeadPoseGivesTheSameProjectionInEveryFrame) {
     const Pose head{toSource(f, headInCave.position), f.rotation * headInCave.orientation};
     const Viewer viewer{head, cfg.viewer.eyes};
     for (const Wall4& w : CAVE4) {
-      const WallConfig* wall = findWall(cfg, w.name);
-      ASSERT_NE(wall, nullptr);
+      const WallConfig* found = wall(cfg, w.name);
+      ASSERT_NE(found, nullptr);
       for (Eye e : {Eye::Left, Eye::Right}) {
-        const ViewSpec got = computeViewSpec(cfg.screenInRoom(*wall, head), viewer.eyeInRoom(e), e, cfg.viewer.nearCap);
+        const ViewSpec got = computeViewSpec(cfg.screenInRoom(*found, head), viewer.eyeInRoom(e), e, cfg.viewer.nearCap);
         const ViewSpec& ref = reference[w.name][e];
         const std::string what = std::string(w.name) + " " + std::string(eyeName(e));
         ASSERT_EQ(got.visible, ref.visible) << what;

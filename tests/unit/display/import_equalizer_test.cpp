@@ -6,22 +6,12 @@
 #include "cavern/base/Error.h"
 #include "cavern/display/DisplayImport.h"
 
+#include "import_test_support.h"
+
 namespace cavern {
 namespace {
 
 const std::string DATA = std::string(CAVERN_SOURCE_DIR) + "/tests/data/import/";
-
-const WallConfig* wall(const DisplayConfig& cfg, const std::string& name) {
-  for (const WallConfig& w : cfg.walls)
-    if (w.name == name) return &w;
-  return nullptr;
-}
-
-bool hasNote(const DisplayConfig& cfg, const std::string& part) {
-  for (const std::string& n : cfg.notes)
-    if (n.find(part) != std::string::npos) return true;
-  return false;
-}
 
 TEST(ImportEqualizer, ThreeWallCaveFromCanvasSegments) {
   const DisplayConfig cfg = importDisplayConfig(DATA + "equalizer_3wall_canvas.eqc");

@@ -6,23 +6,19 @@
 #include "cavern/base/Error.h"
 #include "cavern/display/DisplayImport.h"
 
+#include "import_test_support.h"
+
 namespace cavern {
 namespace {
 
 const std::string DATA = std::string(CAVERN_SOURCE_DIR) + "/tests/data/import/";
 
-const WallConfig& wall(const DisplayConfig& cfg, const std::string& name) {
+const WallConfig& requireWall(const DisplayConfig& cfg, const std::string& name) {
   for (const WallConfig& w : cfg.walls)
     if (w.name == name) return w;
   ADD_FAILURE() << "no wall " << name;
   static WallConfig none;
   return none;
-}
-
-bool hasNote(const DisplayConfig& cfg, const std::string& part) {
-  for (const std::string& n : cfg.notes)
-    if (n.find(part) != std::string::npos) return true;
-  return false;
 }
 
 // The message of the InputError the import throws (empty if it does not throw).
@@ -42,7 +38,7 @@ TEST(ImportParaView, ThreeMachinesGiveTheirCornersAndGeometry) {
   ASSERT_EQ(cfg.walls.size(), 3u);  // the console machine has no corners
   EXPECT_TRUE(hasNote(cfg, "console"));
   // UpperLeft = LowerLeft + (UpperRight - LowerRight), computed by hand from the file.
-  const WallConfig& left = wall(cfg, "Left");
+  const WallConfig& left = requireWall(cfg, "Left");
   EXPECT_EQ(left.screen.lowerLeft, Vec3d(-1.13, -0.635, 1.04));
   EXPECT_EQ(left.screen.lowerRight, Vec3d(-1.13, -0.635, -1.22));
   EXPECT_NEAR(left.screen.upperLeft.x, -1.13, 1e-15);
@@ -53,7 +49,7 @@ TEST(ImportParaView, ThreeMachinesGiveTheirCornersAndGeometry) {
   EXPECT_EQ(left.pixelWidth, 640);
   EXPECT_EQ(left.pixelHeight, 360);
   // The floor faces up, its image's up runs towards -z.
-  const WallConfig& floor = wall(cfg, "Floor");
+  const WallConfig& floor = requireWall(cfg, "Floor");
   EXPECT_NEAR(floor.screen.normal.y, 1.0, 1e-15);
   EXPECT_NEAR(floor.screen.up.z, -1.0, 1e-15);
   // No <EyeSeparation>: ParaView's default, said so.

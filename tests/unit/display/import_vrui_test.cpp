@@ -6,29 +6,13 @@
 #include "cavern/base/Error.h"
 #include "cavern/display/DisplayImport.h"
 
+#include "import_test_support.h"
+
 namespace cavern {
 namespace {
 
 const std::string DATA = std::string(CAVERN_SOURCE_DIR) + "/tests/data/import/";
 constexpr double IN = 0.0254;
-
-const WallConfig* wall(const DisplayConfig& cfg, const std::string& name) {
-  for (const WallConfig& w : cfg.walls)
-    if (w.name == name) return &w;
-  return nullptr;
-}
-
-bool hasNote(const DisplayConfig& cfg, const std::string& part) {
-  for (const std::string& n : cfg.notes)
-    if (n.find(part) != std::string::npos) return true;
-  return false;
-}
-
-void expectNear(const Vec3d& a, const Vec3d& b, double tol) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
-}
 
 TEST(ImportVrui, SeveralEnvironmentsNeedASection) {
   try {
