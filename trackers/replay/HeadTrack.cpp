@@ -26,12 +26,6 @@ constexpr std::string_view HEADER = "t,px,py,pz,qw,qx,qy,qz";
 constexpr std::string_view UP_ADVICE = "add a comment line such as '# up: y' (the room frame's up axis: x, y, z, "
                                        "+x, +y, +z, -x, -y or -z) before the column header";
 
-std::string numberText(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 std::string lowercase(std::string_view s) {
   std::string out(s);
   for (char& c : out)
@@ -147,20 +141,11 @@ HeadTrack parseHeadTrack(const std::string& text, const std::string& name) {
                            " (" + std::string(HEADER) + ")");
     std::array<double, FIELD_COUNT> raw{};
     std::string rejectWhy;
-    for (std::size_t i = 0; i < FIELD_COUNT; ++i) {
-      const NumberStatus st = parseNumber(fields[i], raw[i]);
-      if (st == NumberStatus::NOT_A_NUMBER)
-        throw InputError(name, number, std::string(COLUMNS[i]),
-                         (fields[i].empty() ? std::string("empty field") : quoted(fields[i]) + " is not a number") +
-                             "; expected a decimal number such as -0.25 (" +
-                             (i == 0 ? "seconds" : i < 4 ? "metres" : "quaternion component") + ")");
-      if (rejectWhy.empty()) {
-        if (st == NumberStatus::OUT_OF_RANGE)
-          rejectWhy = "column " + std::string(COLUMNS[i]) + ": " + quoted(fields[i]) + " is out of the range of double";
-        else if (!std::isfinite(raw[i]))
-          rejectWhy = "column " + std::string(COLUMNS[i]) + ": non-finite value " + quoted(fields[i]);
-      }
-    }
+    if (const std::size_t i = parseRowNumbers(fields, COLUMNS, raw, rejectWhy); i < FIELD_COUNT)
+      throw InputError(name, number, std::string(COLUMNS[i]),
+                       (fields[i].empty() ? std::string("empty field") : quoted(fields[i]) + " is not a number") +
+                           "; expected a decimal number such as -0.25 (" +
+                           (i == 0 ? "seconds" : i < 4 ? "metres" : "quaternion component") + ")");
     if (!rejectWhy.empty()) {
       reject(number, rejectWhy);
       continue;
@@ -175,11 +160,7 @@ HeadTrack parseHeadTrack(const std::string& text, const std::string& name) {
         reject(number, "repeats line " + std::to_string(prevLine) + " exactly (same time and pose)");
         continue;
       }
-      if (!(raw[0] > prevRaw[0]))
-        throw InputError(name, number, "t",
-                         "time " + numberText(raw[0]) + " is not after the previous sample's time " +
-                             numberText(prevRaw[0]) + " (line " + std::to_string(prevLine) +
-                             "); times must increase strictly");
+      requireLaterTime(name, number, COLUMNS[0], raw[0], prevRaw[0], prevLine);
     }
     TrackSample s;
     s.time = raw[0];

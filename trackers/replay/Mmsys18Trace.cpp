@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -21,12 +20,6 @@ using namespace trackers_detail;
 constexpr std::size_t FIELD_COUNT = 6;
 constexpr std::array<std::string_view, FIELD_COUNT> COLUMNS = {"timestamp", "viewpoint", "w", "x", "y", "z"};
 constexpr std::string_view HEADER = "timestamp viewpoint w x y z";
-
-std::string numberText(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 }  // namespace
 
@@ -77,18 +70,9 @@ Mmsys18Trace parseMmsys18Trace(const std::string& text, const std::string& name)
                            std::to_string(FIELD_COUNT) + " separated by spaces (" + std::string(HEADER) + ")");
     std::array<double, FIELD_COUNT> raw{};
     std::string rejectWhy;
-    for (std::size_t i = 0; i < FIELD_COUNT; ++i) {
-      const NumberStatus st = parseNumber(fields[i], raw[i]);
-      if (st == NumberStatus::NOT_A_NUMBER)
-        throw InputError(name, number, std::string(COLUMNS[i]),
-                         quoted(fields[i]) + " is not a number; expected a decimal number such as 0.25");
-      if (rejectWhy.empty()) {
-        if (st == NumberStatus::OUT_OF_RANGE)
-          rejectWhy = "column " + std::string(COLUMNS[i]) + ": " + quoted(fields[i]) + " is out of the range of double";
-        else if (!std::isfinite(raw[i]))
-          rejectWhy = "column " + std::string(COLUMNS[i]) + ": non-finite value " + quoted(fields[i]);
-      }
-    }
+    if (const std::size_t i = parseRowNumbers(fields, COLUMNS, raw, rejectWhy); i < FIELD_COUNT)
+      throw InputError(name, number, std::string(COLUMNS[i]),
+                       quoted(fields[i]) + " is not a number; expected a decimal number such as 0.25");
     if (!rejectWhy.empty()) {
       reject(number, rejectWhy);
       continue;
@@ -106,11 +90,7 @@ Mmsys18Trace parseMmsys18Trace(const std::string& text, const std::string& name)
         reject(number, "repeats line " + std::to_string(prevLine) + " exactly (same time and orientation)");
         continue;
       }
-      if (!(raw[0] > prevRaw[0]))
-        throw InputError(name, number, "timestamp",
-                         "time " + numberText(raw[0]) + " is not after the previous sample's time " +
-                             numberText(prevRaw[0]) + " (line " + std::to_string(prevLine) +
-                             "); times must increase strictly");
+      requireLaterTime(name, number, COLUMNS[0], raw[0], prevRaw[0], prevLine);
     }
     Mmsys18Sample s;
     s.time = raw[0];

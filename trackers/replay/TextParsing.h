@@ -2,11 +2,15 @@
 #pragma once
 
 #include <charconv>
+#include <cmath>
 #include <cstddef>
+#include <span>
 #include <string>
 #include <string_view>
 #include <system_error>
 #include <vector>
+
+#include "cavern/base/Error.h"
 
 namespace cavern::trackers_detail {
 
@@ -83,6 +87,13 @@ inline NumberStatus parseNumber(std::string_view s, double& value) noexcept {
   return NumberStatus::OK;
 }
 
+// The shortest text that reads back as `v` exactly (std::to_chars), for messages.
+inline std::string numberText(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 // Quotes a field for a message, shortened when long and with control characters escaped.
 inline std::string quoted(std::string_view s) {
   std::string out = "'";
@@ -110,6 +121,36 @@ inline void addWarning(std::vector<std::string>& warnings, std::size_t limit, st
   } else if (warnings.size() == limit) {
     warnings.push_back("further rejected rows are counted but not listed");
   }
+}
+
+// Parses a data row's fields (named by `columns`) into `values`, all three the same length. Returns
+// the index of the first field that is not a number, for the caller to report, or values.size() when
+// every field is one; then `rejectWhy` names the first field out of the range of double or not
+// finite (the row is to be skipped), and is empty when there is none.
+inline std::size_t parseRowNumbers(std::span<const std::string_view> fields, std::span<const std::string_view> columns,
+                                   std::span<double> values, std::string& rejectWhy) {
+  rejectWhy.clear();
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const NumberStatus st = parseNumber(fields[i], values[i]);
+    if (st == NumberStatus::NOT_A_NUMBER) return i;
+    if (rejectWhy.empty()) {
+      if (st == NumberStatus::OUT_OF_RANGE)
+        rejectWhy = "column " + std::string(columns[i]) + ": " + quoted(fields[i]) + " is out of the range of double";
+      else if (!std::isfinite(values[i]))
+        rejectWhy = "column " + std::string(columns[i]) + ": non-finite value " + quoted(fields[i]);
+    }
+  }
+  return values.size();
+}
+
+// Throws an InputError at `file`:`line`, field `column`, unless `time` (seconds) is after
+// `prevTime`, the time of the sample on line `prevLine`.
+inline void requireLaterTime(const std::string& file, int line, std::string_view column, double time, double prevTime,
+                             int prevLine) {
+  if (!(time > prevTime))
+    throw InputError(file, line, std::string(column),
+                     "time " + numberText(time) + " is not after the previous sample's time " + numberText(prevTime) +
+                         " (line " + std::to_string(prevLine) + "); times must increase strictly");
 }
 
 }  // namespace cavern::trackers_detail
