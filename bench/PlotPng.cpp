@@ -24,6 +24,12 @@ void put(Rgb8Image& img, int x, int y, unsigned rgb) {
 }
 
 void line(Rgb8Image& img, int x0, int y0, int x1, int y1, unsigned rgb) {
+  // Endpoints far outside the image (a value off the axes) are clamped just outside it.
+  auto clampTo = [](int v, int n) { return std::clamp(v, -2, n + 2); };
+  x0 = clampTo(x0, img.width);
+  x1 = clampTo(x1, img.width);
+  y0 = clampTo(y0, img.height);
+  y1 = clampTo(y1, img.height);
   const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
   const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
   int err = dx + dy;
@@ -58,12 +64,15 @@ void writeScatterPng(const std::filesystem::path& file, const PlotSpec& spec, co
     y0 = std::min(y0, std::log10(p.y));
     y1 = std::max(y1, std::log10(p.y));
   }
+  if (x0 > x1) x0 = x1 = 0;  // no plottable point
+  if (y0 > y1) y0 = y1 = 0;
   x0 = std::floor(x0 - 0.1); x1 = std::ceil(x1 + 0.1);
   y0 = std::floor(y0 - 0.1); y1 = std::ceil(y1 + 0.1);
   if (x1 <= x0) x1 = x0 + 1;
   if (y1 <= y0) y1 = y0 + 1;
-  auto sx = [&](double v) { return static_cast<int>(std::lround(left + (std::log10(v) - x0) / (x1 - x0) * (right - left))); };
-  auto sy = [&](double v) { return static_cast<int>(std::lround(bottom - (std::log10(v) - y0) / (y1 - y0) * (bottom - top))); };
+  auto toPixel = [](double v) { return static_cast<int>(std::clamp(std::round(v), -1e6, 1e6)); };
+  auto sx = [&](double v) { return toPixel(left + (std::log10(v) - x0) / (x1 - x0) * (right - left)); };
+  auto sy = [&](double v) { return toPixel(bottom - (std::log10(v) - y0) / (y1 - y0) * (bottom - top)); };
   for (double d = x0; d <= x1 + 1e-9; d += 1) {
     const int x = sx(std::pow(10.0, d));
     line(img, x, top, x, bottom, 0xDDDDDD);
@@ -87,11 +96,17 @@ void writeScatterPng(const std::filesystem::path& file, const PlotSpec& spec, co
     OIIO::ImageBufAlgo::render_text(buf, sx(std::pow(10.0, d)) - 14, bottom + 20, "1e" + std::to_string(int(d)), 13, FONT, ink);
   for (double d = y0; d <= y1 + 1e-9; d += 1)
     OIIO::ImageBufAlgo::render_text(buf, left - 50, sy(std::pow(10.0, d)) + 5, "1e" + std::to_string(int(d)), 13, FONT, ink);
+  for (size_t i = 0; i < spec.legend.size(); ++i) {
+    const int y = top + 18 + 20 * static_cast<int>(i);
+    disc(img, right - 400, y - 5, 5, spec.legend[i].rgb);
+  }
   for (const PlotPoint& p : points) {
-    if (!(p.x > 0) || !(p.y > 0)) continue;
+    if (!(p.x > 0) || !(p.y > 0) || p.label.empty()) continue;
     const float c[3] = {((p.rgb >> 16) & 0xFF) / 255.0f * 0.7f, ((p.rgb >> 8) & 0xFF) / 255.0f * 0.7f, (p.rgb & 0xFF) / 255.0f * 0.7f};
     OIIO::ImageBufAlgo::render_text(buf, sx(p.x) + 10, sy(p.y) - 8, p.label, 13, FONT, OIIO::cspan<float>(c, 3));
   }
+  for (size_t i = 0; i < spec.legend.size(); ++i)
+    OIIO::ImageBufAlgo::render_text(buf, right - 388, top + 18 + 20 * static_cast<int>(i), spec.legend[i].label, 14, FONT, ink);
   writePng(file, img);
 }
 

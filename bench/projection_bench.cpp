@@ -166,59 +166,70 @@ void measure(Variant var, const Sample& smp, std::vector<double>& errors) {
   }
 }
 
-// Set-up cost per view (projection + what the variant composes per draw) and per-vertex cost.
+// Set-up cost per view (projection + what the variant composes per draw), and per-vertex cost of
+// the transform stage as the rasterizer runs it: a large vertex array (1M vertices, beyond the
+// caches, as in real scenes) read and its clip-space positions stored, float or double.
+constexpr size_t STREAM_VERTICES = size_t(1) << 20;
+
+template <class F>
+double bestOf(int runs, const F& f) {
+  double best = 1e300;
+  for (int r = 0; r < runs; ++r) best = std::min(best, f());
+  return best;
+}
+
 void timeVariant(Variant var, const Sample& smp, Result& r, int reps) {
-  std::vector<Vec3f> worldF(4096), localF(4096);
-  std::vector<Vec3d> worldD(4096);
-  for (size_t i = 0; i < worldF.size(); ++i) {
-    const Vec3d p = smp.models[1 + i % 3].room[i % BATCH];
-    worldD[i] = p;
-    worldF[i] = Vec3f(p);
-    localF[i] = smp.models[1 + i % 3].local[i % BATCH];
+  static std::vector<Vec3f> worldF, localF;
+  static std::vector<Vec3d> worldD;
+  static std::vector<Vec4f> outF;
+  static std::vector<Vec4d> outD;
+  worldF.resize(STREAM_VERTICES);
+  localF.resize(STREAM_VERTICES);
+  worldD.resize(STREAM_VERTICES);
+  outF.resize(STREAM_VERTICES);
+  outD.resize(STREAM_VERTICES);
+  for (size_t i = 0; i < STREAM_VERTICES; ++i) {
+    const Model& m = smp.models[1 + i % 3];
+    worldD[i] = m.room[i % BATCH];
+    worldF[i] = Vec3f(worldD[i]);
+    localF[i] = m.local[i % BATCH];
   }
   const int draws = 8;
-  Mat4d roomFromModel = smp.models[1].roomFromModel;
-  r.setupNs = timeNs(
-      [&] {
-        const ViewSpec v = computeViewSpec(smp.screen, smp.eye, Eye::Mono);
-        double acc = 0;
-        if (var == COMPOSED) acc += Mat4f(v.clipFromEye * v.eyeFromRoom)[3][0];
-        else if (var == EYE_SUBTRACT) acc += Mat3f(Mat3d(v.eyeFromRoom))[0][0] + Mat4f(v.clipFromEye)[0][0];
-        else if (var == ENGINE)
-          for (int k = 0; k < draws; ++k) acc += Mat4f(v.clipFromEye * (v.eyeFromRoom * roomFromModel))[3][k & 3];
-        else acc += v.clipFromEye[0][0];
-        gSink = gSink + acc;
-      },
-      reps);
+  const Mat4d roomFromModel = smp.models[1].roomFromModel;
+  r.setupNs = bestOf(5, [&] {
+    return timeNs(
+        [&] {
+          const ViewSpec v = computeViewSpec(smp.screen, smp.eye, Eye::Mono);
+          double acc = 0;
+          if (var == COMPOSED) acc += Mat4f(v.clipFromEye * v.eyeFromRoom)[3][0];
+          else if (var == EYE_SUBTRACT) acc += Mat3f(Mat3d(v.eyeFromRoom))[0][0] + Mat4f(v.clipFromEye)[0][0];
+          else if (var == ENGINE)
+            for (int k = 0; k < draws; ++k) acc += Mat4f(v.clipFromEye * (v.eyeFromRoom * roomFromModel))[3][k & 3];
+          else acc += v.clipFromEye[0][0];
+          gSink = gSink + acc;
+        },
+        reps);
+  });
   const ViewSpec v = computeViewSpec(smp.screen, smp.eye, Eye::Mono);
   const Mat4f clipFromEyeF(v.clipFromEye), clipFromRoomF(v.clipFromEye * v.eyeFromRoom);
   const Mat3f rotF(Mat3d(v.eyeFromRoom));
   const Vec3f eyeF(smp.eye);
   const Mat4f clipFromModelF(v.clipFromEye * (v.eyeFromRoom * roomFromModel));
   const Mat4d clipFromRoomD = v.clipFromEye * v.eyeFromRoom;
-  const size_t n = worldF.size();
-  const double total = timeNs(
-      [&] {
-        float accF = 0;
-        double accD = 0;
-        for (size_t i = 0; i < n; ++i) {
-          if (var == COMPOSED) {
-            const Vec4f c = clipFromRoomF * Vec4f(worldF[i], 1.0f);
-            accF += c.x / c.w + c.y / c.w;
-          } else if (var == EYE_SUBTRACT) {
-            const Vec4f c = clipFromEyeF * Vec4f(rotF * (worldF[i] - eyeF), 1.0f);
-            accF += c.x / c.w + c.y / c.w;
-          } else if (var == ENGINE) {
-            const Vec4f c = raster::clipFromModelPoint(clipFromModelF, localF[i]);
-            accF += c.x / c.w + c.y / c.w;
-          } else {
-            const Vec4d c = clipFromRoomD * Vec4d(worldD[i], 1.0);
-            accD += c.x / c.w + c.y / c.w;
+  const size_t n = STREAM_VERTICES;
+  const double total = bestOf(5, [&] {
+    return timeNs(
+        [&] {
+          for (size_t i = 0; i < n; ++i) {
+            if (var == COMPOSED) outF[i] = clipFromRoomF * Vec4f(worldF[i], 1.0f);
+            else if (var == EYE_SUBTRACT) outF[i] = clipFromEyeF * Vec4f(rotF * (worldF[i] - eyeF), 1.0f);
+            else if (var == ENGINE) outF[i] = raster::clipFromModelPoint(clipFromModelF, localF[i]);
+            else outD[i] = clipFromRoomD * Vec4d(worldD[i], 1.0);
           }
-        }
-        gSink = gSink + accF + accD;
-      },
-      std::max(1, reps / 100));
+          gSink = gSink + outF[n / 2].x + outD[n / 3].y;
+        },
+        1);
+  });
   r.vertexNs = total / n;
 }
 
@@ -246,6 +257,7 @@ int main(int argc, char** argv) {
   const int reps = quick ? 2000 : 20000;
   std::mt19937_64 rng(20261214);
   std::vector<Result> overall(VARIANTS);
+  std::vector<bench::PlotPoint> casePoints;  // p99 error of each variant in each stress range
   std::ofstream csv(out / "projection_bench.csv");
   csv << "case,variant,max_px,p99_px,setup_ns,vertex_ns\n";
   std::printf("%-26s %-20s %12s %12s %10s %10s\n", "case", "variant", "max px", "p99 px", "setup ns", "vertex ns");
@@ -255,19 +267,21 @@ int main(int argc, char** argv) {
     for (int var = 0; var < VARIANTS; ++var) {
       Result r;
       for (const Sample& s : samples) measure(Variant(var), s, r.errors);
-      timeVariant(Variant(var), samples[0], r, reps);
+      timeVariant(Variant(var), samples[0], r, reps);  // min of 5 runs each
       const double mx = *std::max_element(r.errors.begin(), r.errors.end()), p99 = percentile(r.errors, 99);
       std::printf("%-26s %-20s %12.3e %12.3e %10.1f %10.2f\n", cs.name, VARIANT_NAMES[var], mx, p99, r.setupNs, r.vertexNs);
       csv << '"' << cs.name << "\"," << VARIANT_NAMES[var] << "," << mx << "," << p99 << "," << r.setupNs << ","
           << r.vertexNs << "\n";
       overall[var].errors.insert(overall[var].errors.end(), r.errors.begin(), r.errors.end());
+      casePoints.push_back({r.vertexNs, std::max(p99, 1e-16), "", VARIANT_COLOURS[var], false});
       overall[var].setupNs += r.setupNs / std::size(CASES);
       overall[var].vertexNs += r.vertexNs / std::size(CASES);
     }
   }
   std::printf("\n%-26s %-20s %12s %12s %10s %10s  %s\n", "all stress ranges", "variant", "max px", "p99 px", "setup ns",
               "vertex ns", "Pareto");
-  std::vector<bench::PlotPoint> pts;
+  std::vector<bench::PlotPoint> pts = casePoints;
+  std::vector<bench::LegendEntry> legend;
   std::vector<double> maxErr(VARIANTS);
   for (int var = 0; var < VARIANTS; ++var) maxErr[var] = *std::max_element(overall[var].errors.begin(), overall[var].errors.end());
   for (int var = 0; var < VARIANTS; ++var) {
@@ -283,13 +297,13 @@ int main(int argc, char** argv) {
                 r.vertexNs, dominated ? "dominated" : "on the front");
     csv << "\"all\"," << VARIANT_NAMES[var] << "," << maxErr[var] << "," << p99 << "," << r.setupNs << "," << r.vertexNs
         << "\n";
-    char label[96];
-    std::snprintf(label, sizeof label, "%s (max %.1e px)", VARIANT_NAMES[var], maxErr[var]);
-    pts.push_back({r.vertexNs, std::max(maxErr[var], 1e-16), label, VARIANT_COLOURS[var], var == ENGINE});
+    char label[128];
+    std::snprintf(label, sizeof label, "%s: p99 %.1e, max %.1e px", VARIANT_NAMES[var], p99, maxErr[var]);
+    legend.push_back({label, VARIANT_COLOURS[var]});
   }
   bench::writeScatterPng(out / "projection_bench.png",
-                         {"cavern projection: max pixel error over all stress ranges vs time per vertex",
-                          "ns per projected vertex (log)", "max px error", 900, 600},
+                         {"cavern projection: p99 pixel error per stress range vs time per vertex",
+                          "ns per projected vertex, 1M-vertex stream (log)", "p99 px error", 900, 600, legend},
                          pts);
   std::printf("\nwrote %s and %s\n", (out / "projection_bench.csv").string().c_str(),
               (out / "projection_bench.png").string().c_str());
