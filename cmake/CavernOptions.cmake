@@ -4,6 +4,9 @@ target_compile_options(cavern_options INTERFACE
   -Wall -Wextra
   # Results must be bit-identical across machines and processes: no fused multiply-add contraction.
   -ffp-contract=off
+  # GCC 12 at -O3 warns -Wrestrict inside libstdc++'s std::string concatenation (a known false
+  # positive, GCC PR 105329, fixed in GCC 13); it fires in no cavern code.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>
   $<$<BOOL:${CAVERN_WERROR}>:-Werror>)
 if(CAVERN_SANITIZE)
   target_compile_options(cavern_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
