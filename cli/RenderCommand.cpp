@@ -41,19 +41,13 @@ const char* HELP_TAIL =
 }  // namespace
 
 int renderCommand(const std::vector<std::string>& argv) {
-  std::vector<std::string> valueOpts = {"display", "head", "out", "aov"};
-  valueOpts.insert(valueOpts.end(), SCENE_VALUE_OPTIONS.begin(), SCENE_VALUE_OPTIONS.end());
-  std::vector<std::string> flagOpts = {"help"};
-  flagOpts.insert(flagOpts.end(), SCENE_FLAG_OPTIONS.begin(), SCENE_FLAG_OPTIONS.end());
-  Args args(argv, valueOpts, flagOpts, "render");
+  const Args args = parseWithSceneOptions(argv, {"display", "head", "out", "aov"}, {"help"}, "render");
   if (args.flag("help")) {
     std::fputs(HELP_HEAD, stdout);
     std::fputs(SCENE_OPTIONS_HELP, stdout);
     std::fputs(HELP_TAIL, stdout);
     return 0;
   }
-  if (!args.positional().empty())
-    throw Error("cavern render: unexpected argument '" + args.positional()[0] + "' (see cavern render --help)");
 
   std::set<std::string> aovs;
   {

@@ -78,20 +78,15 @@ std::string frameName(long k) {
 }  // namespace
 
 int replayCommand(const std::vector<std::string>& argv) {
-  std::vector<std::string> valueOpts = {"display", "track", "frames", "seconds", "rate", "images", "out",
-                                        "threads", "contact-frame"};
-  valueOpts.insert(valueOpts.end(), SCENE_VALUE_OPTIONS.begin(), SCENE_VALUE_OPTIONS.end());
-  std::vector<std::string> flagOpts = {"help", "quiet"};
-  flagOpts.insert(flagOpts.end(), SCENE_FLAG_OPTIONS.begin(), SCENE_FLAG_OPTIONS.end());
-  Args args(argv, valueOpts, flagOpts, "replay");
+  const Args args = parseWithSceneOptions(
+      argv, {"display", "track", "frames", "seconds", "rate", "images", "out", "threads", "contact-frame"},
+      {"help", "quiet"}, "replay");
   if (args.flag("help")) {
     std::fputs(HELP_HEAD, stdout);
     std::fputs(SCENE_OPTIONS_HELP, stdout);
     std::fputs(HELP_TAIL, stdout);
     return 0;
   }
-  if (!args.positional().empty())
-    throw Error("cavern replay: unexpected argument '" + args.positional()[0] + "' (see cavern replay --help)");
   if (args.has("frames") && args.has("seconds"))
     throw Error("cavern replay: give --frames or --seconds, not both");
 

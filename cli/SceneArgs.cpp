@@ -30,4 +30,15 @@ Scene loadSceneFromArgs(const Args& args, const DisplayConfig& display) {
   return loadGltf(*file, p);
 }
 
+Args parseWithSceneOptions(const std::vector<std::string>& argv, std::vector<std::string> valueOptions,
+                           std::vector<std::string> flagOptions, const std::string& command) {
+  valueOptions.insert(valueOptions.end(), SCENE_VALUE_OPTIONS.begin(), SCENE_VALUE_OPTIONS.end());
+  flagOptions.insert(flagOptions.end(), SCENE_FLAG_OPTIONS.begin(), SCENE_FLAG_OPTIONS.end());
+  Args args(argv, valueOptions, flagOptions, command);
+  if (!args.flag("help") && !args.positional().empty())
+    throw Error("cavern " + command + ": unexpected argument '" + args.positional()[0] + "' (see cavern " + command +
+                " --help)");
+  return args;
+}
+
 }  // namespace cavern::cli

@@ -19,4 +19,9 @@ inline const std::vector<std::string> SCENE_FLAG_OPTIONS = {"as-authored"};
 
 Scene loadSceneFromArgs(const Args& args, const DisplayConfig& display);
 
+// Parses the arguments of a command that also takes the scene options (added to the given value
+// and flag options); a positional argument is an error naming the command.
+Args parseWithSceneOptions(const std::vector<std::string>& argv, std::vector<std::string> valueOptions,
+                           std::vector<std::string> flagOptions, const std::string& command);
+
 }  // namespace cavern::cli
