@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cavern/display/DisplayAnalysis.h"
+#include "unit/WallFixture.h"
 
 namespace cavern {
 namespace {
@@ -14,15 +15,7 @@ constexpr double EPS_MM = 1e-9;   // gaps, mm
 constexpr double EPS_DEG = 1e-9;  // angles, degrees
 
 WallConfig wall(const std::string& name, Vec3d ll, Vec3d lr, Vec3d ul, int px = 1024, int py = 768) {
-  WallConfig w;
-  w.name = name;
-  w.output = name;
-  auto s = Screen::fromCorners(ll, lr, ul);
-  EXPECT_TRUE(s.has_value()) << name;
-  if (s) w.screen = *s;
-  w.pixelWidth = px;
-  w.pixelHeight = py;
-  return w;
+  return fixture::wallFromCorners(name, ll, lr, ul, px, py);
 }
 
 // cave4's geometry: origin at the centre 1 m above the floor, y up; walls 3 x 2.25 m, floor 3 x 3 m.

@@ -8,20 +8,13 @@
 #include <string>
 
 #include "cavern/present/LayoutDrawing.h"
+#include "unit/WallFixture.h"
 
 namespace cavern {
 namespace {
 
 WallConfig wall(const std::string& name, Vec3d ll, Vec3d lr, Vec3d ul, int px = 1024, int py = 768) {
-  WallConfig w;
-  w.name = name;
-  w.output = name;
-  auto s = Screen::fromCorners(ll, lr, ul);
-  EXPECT_TRUE(s.has_value()) << name;
-  if (s) w.screen = *s;
-  w.pixelWidth = px;
-  w.pixelHeight = py;
-  return w;
+  return fixture::wallFromCorners(name, ll, lr, ul, px, py);
 }
 
 // cave4's walls, with the default head moved off the floor's centre (so the head glyph does not
