@@ -5,23 +5,14 @@
 
 namespace cavern {
 
-SceneDraws::SceneDraws(const Scene& scene) : mScene(&scene) {
-  mTextures.reserve(scene.textures.size());
-  for (const Texture& t : scene.textures) {
-    raster::TextureView v;
-    v.texels = t.texels.data();
-    v.width = t.width;
-    v.height = t.height;
-    v.repeatS = t.repeatS;
-    v.repeatT = t.repeatT;
-    mTextures.push_back(v);
-  }
+SceneDraws::SceneDraws(const Scene& scene) : mScene(&scene), mTextures(scene) {
+  const std::vector<raster::TextureView>& textures = mTextures.views();
   mMaterials.reserve(scene.materials.size() + 1);
   for (const SceneMaterial& m : scene.materials) {
     raster::Material r;
     r.baseColour = m.baseColour;
-    r.baseColourTexture = (m.baseColourTexture >= 0 && m.baseColourTexture < static_cast<int>(mTextures.size()))
-                              ? &mTextures[m.baseColourTexture]
+    r.baseColourTexture = (m.baseColourTexture >= 0 && m.baseColourTexture < static_cast<int>(textures.size()))
+                              ? &textures[m.baseColourTexture]
                               : nullptr;
     r.specular = m.specular;
     r.shininess = m.shininess;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cavern/display/ViewSpec.h"
+#include "cavern/frame/TextureViews.h"
 #include "cavern/raster/RasterTypes.h"
 #include "cavern/scene/Scene.h"
 
@@ -24,7 +25,7 @@ public:
 
 private:
   const Scene* mScene;
-  std::vector<raster::TextureView> mTextures;
+  TextureViews mTextures;
   std::vector<raster::Material> mMaterials;  // one per scene material, plus a default at the end
 };
 

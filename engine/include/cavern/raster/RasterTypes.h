@@ -10,14 +10,48 @@
 
 namespace cavern::raster {
 
-// A CPU texture the rasterizer samples: linear-light RGBA floats, row 0 = glTF's first row (v = 0).
-struct TextureView {
-  const float* texels = nullptr;  // width * height * 4 floats, linear RGBA
+// How texture coordinates outside [0, 1] wrap (glTF / OpenGL sampler wrap modes).
+enum class WrapMode : uint8_t { Repeat, ClampToEdge, MirroredRepeat };
+
+// Minification filter. Magnification is Nearest for Nearest, else bilinear.
+//   Nearest:   the texel containing the sample, level 0
+//   Bilinear:  bilinear in level 0 (no mipmaps: aliases when minified)
+//   Trilinear: bilinear in the two mip levels around the level of detail, blended linearly
+enum class TextureFilter : uint8_t { Nearest, Bilinear, Trilinear };
+
+// One level of a mip chain: linear-light RGBA floats, row 0 = glTF's first row (v = 0).
+struct TextureLevel {
+  const float* texels = nullptr;  // width * height * 4 floats
   int width = 0;
   int height = 0;
-  bool repeatS = true;  // false: clamp to edge
-  bool repeatT = true;
 };
+
+// A CPU texture the rasterizer samples. Texels are linear light (sRGB images are decoded at load,
+// so filtering happens in linear light: sRGB-correct sampling). Level 0 is texels/width/height;
+// levels[0..levelCount) is the full chain including level 0 (levelCount 0: level 0 only).
+struct TextureView {
+  const float* texels = nullptr;  // width * height * 4 floats, linear RGBA (level 0)
+  int width = 0;
+  int height = 0;
+  bool repeatS = true;  // legacy: used only when wrapS/wrapT are left at their default
+  bool repeatT = true;  //   and set false (clamp to edge)
+  WrapMode wrapS = WrapMode::Repeat;
+  WrapMode wrapT = WrapMode::Repeat;
+  TextureFilter filter = TextureFilter::Trilinear;
+  const TextureLevel* levels = nullptr;
+  int levelCount = 0;
+};
+
+// Classic-pipeline shading models (OpenGL's flat / smooth shading, and per-pixel Phong).
+//   Flat:    one colour per triangle: lighting at the centroid with the face normal
+//   Gouraud: lighting at the three vertices, colour interpolated perspective-correctly
+//   Phong:   per-pixel Blinn-Phong with the interpolated, renormalized normal
+// A base-colour texture modulates the lit colour per pixel in every model.
+enum class ShadingModel : uint8_t { Flat, Gouraud, Phong };
+
+// glTF alphaMode: Opaque ignores alpha; Mask discards fragments with alpha < alphaCutoff; Blend
+// draws after every opaque draw, draws sorted back to front, "over" in linear light, no depth write.
+enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
 
 struct Material {
   Vec4f baseColour{1.0f};    // linear RGBA factor
@@ -26,6 +60,9 @@ struct Material {
   float shininess = 32.0f;   // Blinn-Phong exponent
   bool doubleSided = false;  // false: back faces culled
   bool unlit = false;        // true: base colour only (markers, debug geometry)
+  ShadingModel shading = ShadingModel::Phong;
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  float alphaCutoff = 0.5f;  // AlphaMode::Mask only
 };
 
 // One mesh instance to draw in one view. Vertex data are floats in the model frame, small and
@@ -79,6 +116,16 @@ struct View {
   Vec4f clearColour{0.0f, 0.0f, 0.0f, 1.0f};  // linear
   ShadingMode mode = ShadingMode::Lit;
   bool writeSurface = false;  // Lit mode: also fill Target::surface (visible surface per pixel)
+  // Samples per pixel: 1, 4 or 16 (positions in SamplePattern.h); other values draw nothing.
+  // Colour is resolved per pixel (box filter in linear light); depth, id and surface are those
+  // of sample 0. CoverageCount mode counts per sample (Target::count has width*height*samples).
+  int samples = 1;
+  bool writeDepth = true;  // false: Target::depth is left empty (colour-only frames are faster)
+  bool writeIds = true;    // false: Target::id is left empty
+  // Global overrides of every material's shading model and every texture's filter (benchmarks,
+  // debugging); empty: per material / per texture.
+  std::optional<ShadingModel> shadingOverride;
+  std::optional<TextureFilter> filterOverride;
 };
 
 // The visible surface at one pixel centre, perspective-correctly interpolated (Target::surface).
@@ -96,7 +143,7 @@ struct Target {
   std::vector<uint32_t> colour;  // width*height, row 0 = top
   std::vector<float> depth;      // reversed-Z (n/w): 0 = background / infinitely far
   std::vector<uint32_t> id;      // primitive id, NO_PRIMITIVE where empty
-  std::vector<uint32_t> count;   // CoverageCount mode only (empty otherwise)
+  std::vector<uint32_t> count;   // CoverageCount mode only: per sample, index pixel*samples+s
   std::vector<SurfaceSample> surface;  // View::writeSurface only (empty otherwise)
 
   // Sets the size and sizes colour, depth and id to w*h (contents unspecified until rendered).
@@ -115,6 +162,9 @@ struct Stats {
   uint64_t trianglesDegenerate = 0;  // zero area after snapping (or clipped to slivers)
   uint64_t trianglesRasterized = 0;  // reached scan conversion with at least one pixel-sized part
   uint64_t fragmentsShaded = 0;      // Lit: fragments that passed the depth test; else covered samples
+  uint64_t tilesCovered = 0;         // tiles at least one triangle was binned to
+  uint64_t tilesEmpty = 0;           // tiles nothing covers: cleared only (no raster, no resolve)
+  uint64_t blocksOccluded = 0;       // 8x8 blocks skipped by the hierarchical (min/max) depth test
 };
 
 }  // namespace cavern::raster
