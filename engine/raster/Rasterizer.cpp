@@ -272,6 +272,18 @@ void renderView(const View& view, std::span<const DrawItem> draws, Target& targe
 
 }  // namespace
 
+struct Rasterizer::Pool {};
+
+Rasterizer::Rasterizer() = default;
+Rasterizer::Rasterizer(RasterizerOptions options) : mThreads(options.threads > 0 ? options.threads : 0) {}
+Rasterizer::~Rasterizer() = default;
+int Rasterizer::threads() const noexcept { return mThreads; }
+
+void Rasterizer::render(std::span<const ViewJob> jobs) {
+  for (const ViewJob& j : jobs)
+    if (j.view && j.target) render(*j.view, j.draws, *j.target, j.stats);
+}
+
 void Rasterizer::render(const View& view, std::span<const DrawItem> draws, Target& target, Stats* stats) {
   Stats s;
   s.drawsIn = draws.size();

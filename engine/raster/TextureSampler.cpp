@@ -55,3 +55,18 @@ Vec4f sampleBilinear(const TextureView& t, float u, float v) noexcept {
 }
 
 }  // namespace cavern::raster
+
+namespace cavern::raster {
+
+float textureLod(const TextureView& t, float dudx, float dvdx, float dudy, float dvdy) noexcept {
+  const float ax = dudx * float(t.width), ay = dvdx * float(t.height);
+  const float bx = dudy * float(t.width), by = dvdy * float(t.height);
+  const float rho2 = std::fmax(ax * ax + ay * ay, bx * bx + by * by);
+  return 0.5f * std::log2(rho2);
+}
+
+Vec4f sampleTexture(const TextureView& t, TextureFilter, float u, float v, float) noexcept {
+  return sampleBilinear(t, u, v);
+}
+
+}  // namespace cavern::raster

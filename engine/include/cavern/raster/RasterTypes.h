@@ -165,6 +165,12 @@ struct Stats {
   uint64_t tilesCovered = 0;         // tiles at least one triangle was binned to
   uint64_t tilesEmpty = 0;           // tiles nothing covers: cleared only (no raster, no resolve)
   uint64_t blocksOccluded = 0;       // 8x8 blocks skipped by the hierarchical (min/max) depth test
+  // Thread time per stage, nanoseconds, summed over threads (measured per chunk and per tile,
+  // so cheap): transform + cull + clip + set-up + binning; rasterize + depth + shade; resolve
+  // (sample resolve, sRGB output, clears of empty tiles).
+  uint64_t nsFrontEnd = 0;
+  uint64_t nsRaster = 0;
+  uint64_t nsResolve = 0;
 };
 
 }  // namespace cavern::raster
