@@ -34,6 +34,7 @@ cavern_test_suite(test_frame ${CMAKE_CURRENT_SOURCE_DIR}/unit/frame unit cavern_
 cavern_test_suite(test_present ${CMAKE_CURRENT_SOURCE_DIR}/unit/present unit cavern_present cavern_groundtruth PkgConfig::OIIO)
 cavern_test_suite(test_trackers ${CMAKE_CURRENT_SOURCE_DIR}/unit/trackers unit cavern_trackers)
 cavern_test_suite(test_accuracy ${CMAKE_CURRENT_SOURCE_DIR}/accuracy accuracy cavern_frame cavern_trackers cavern_groundtruth)
+cavern_test_suite(test_oracle ${CMAKE_CURRENT_SOURCE_DIR}/oracle accuracy cavern_frame)
 cavern_test_suite(test_e2e ${CMAKE_CURRENT_SOURCE_DIR}/e2e e2e cavern_present cavern_trackers cavern_groundtruth PkgConfig::OIIO)
 if(TARGET test_e2e)
   add_dependencies(test_e2e cavern)
