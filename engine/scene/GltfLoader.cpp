@@ -18,6 +18,7 @@
 #include "SrgbDecode.h"
 #include "cavern/base/Error.h"
 #include "cavern/math/Quaternion.h"
+#include "cavern/scene/Mipmap.h"
 
 namespace cavern {
 
@@ -468,6 +469,13 @@ private:
     return out;
   }
 
+  // glTF sampler wrap (the validator admits only the three GL values; absent = REPEAT).
+  static Texture::Wrap wrapOf(int gl) {
+    if (gl == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE) return Texture::Wrap::ClampToEdge;
+    if (gl == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT) return Texture::Wrap::MirroredRepeat;
+    return Texture::Wrap::Repeat;
+  }
+
   int textureFor(int t, const std::string& usedBy) {
     if (t < 0 || static_cast<size_t>(t) >= mModel.textures.size()) fail(usedBy + ".index", "index " + std::to_string(t) + " out of range");
     int& slot = mTextures[static_cast<size_t>(t)];
@@ -498,13 +506,20 @@ private:
     tex.width = im.width;
     tex.height = im.height;
     tex.texels = decodeSrgbRgba(im.image.data(), size_t(im.width) * size_t(im.height), im.bits);
+    // Sampler: wraps (REPEAT when absent) and the filter from minFilter (glTF: no sampler or no
+    // minFilter means "auto", drawn trilinear). magFilter has no separate setting: Nearest
+    // magnifies nearest, the others bilinear.
     if (gt.sampler >= 0 && static_cast<size_t>(gt.sampler) < mModel.samplers.size()) {
       const tinygltf::Sampler& s = mModel.samplers[static_cast<size_t>(gt.sampler)];
-      tex.repeatS = s.wrapS != TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
-      tex.repeatT = s.wrapT != TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
-      if (s.wrapS == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT || s.wrapT == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT)
-        note("samplers[" + std::to_string(gt.sampler) + "]: MIRRORED_REPEAT drawn as REPEAT");
+      tex.wrapS = wrapOf(s.wrapS);
+      tex.wrapT = wrapOf(s.wrapT);
+      tex.filter = s.minFilter == TINYGLTF_TEXTURE_FILTER_NEAREST  ? Texture::Filter::Nearest
+                   : s.minFilter == TINYGLTF_TEXTURE_FILTER_LINEAR ? Texture::Filter::Bilinear
+                                                                   : Texture::Filter::Trilinear;
     }
+    tex.repeatS = tex.wrapS != Texture::Wrap::ClampToEdge;  // legacy flags, kept in sync
+    tex.repeatT = tex.wrapT != Texture::Wrap::ClampToEdge;
+    buildMips(tex);  // in linear light, from the decoded texels
     mScene.textures.push_back(std::move(tex));
     slot = static_cast<int>(mScene.textures.size()) - 1;
     return slot;

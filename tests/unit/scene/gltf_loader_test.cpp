@@ -72,10 +72,17 @@ TEST(GltfLoader, BoxTexturedHasTheSameGeometryInAllThreeForms) {
   EXPECT_EQ(gltf.textures[0].texels, glb.textures[0].texels);
   EXPECT_EQ(gltf.textures[0].texels, embedded.textures[0].texels);
   // Sampler wraps: the .gltf asks for MIRRORED_REPEAT / CLAMP_TO_EDGE, the others REPEAT.
-  EXPECT_TRUE(gltf.textures[0].repeatS);
+  EXPECT_EQ(gltf.textures[0].wrapS, Texture::Wrap::MirroredRepeat);
+  EXPECT_EQ(gltf.textures[0].wrapT, Texture::Wrap::ClampToEdge);
+  EXPECT_TRUE(gltf.textures[0].repeatS);  // the legacy flags follow
   EXPECT_FALSE(gltf.textures[0].repeatT);
   EXPECT_TRUE(glb.textures[0].repeatS && glb.textures[0].repeatT);
   EXPECT_TRUE(embedded.textures[0].repeatS && embedded.textures[0].repeatT);
+  // minFilter NEAREST_MIPMAP_LINEAR: trilinear, with the chain 211 -> 105 -> ... -> 1 built.
+  EXPECT_EQ(gltf.textures[0].filter, Texture::Filter::Trilinear);
+  ASSERT_EQ(gltf.textures[0].mips.size(), 7u);
+  EXPECT_EQ(gltf.textures[0].mips[0].width, 105);
+  EXPECT_EQ(gltf.textures[0].mips[6].width, 1);
 }
 
 TEST(GltfLoader, BaseColourTextureMatchesAnIndependentDecode) {

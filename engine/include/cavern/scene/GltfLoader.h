@@ -37,7 +37,9 @@ struct Placement {
 //   shared by differently facing triangles are duplicated), zero or non-finite ones replaced by
 //   the area-weighted face normal, others normalized;
 // - materials: base colour factor and texture (decoded to linear-light RGBA floats, sRGB
-//   8/16-bit images decoded; wrap modes to repeatS/repeatT, MIRRORED_REPEAT drawn as repeat),
+//   8/16-bit images decoded; sampler wrapS/wrapT to Texture::wrapS/wrapT (REPEAT, CLAMP_TO_EDGE,
+//   MIRRORED_REPEAT, and the legacy repeatS/repeatT kept in sync), minFilter to Texture::filter
+//   (NEAREST, LINEAR, else trilinear), the mip chain built in linear light: Texture::mips),
 //   doubleSided, KHR_materials_unlit; roughness/metallic become Blinn-Phong specular/shininess;
 // - Scene::notes: everything skipped or repaired.
 // Files are looked up beside the glTF only. Throws InputError naming the file and the element

@@ -10,12 +10,35 @@
 
 namespace cavern {
 
-// Decoded texture, linear-light RGBA floats (sRGB base-colour images are decoded at load).
+// Decoded texture, linear-light RGBA floats (sRGB base-colour images are decoded at load), with
+// its glTF sampler state and its mip chain (built in linear light: sRGB-correct minification).
 struct Texture {
+  // How texture coordinates outside [0, 1] wrap (glTF sampler wrapS / wrapT, OpenGL semantics).
+  enum class Wrap : uint8_t { Repeat, ClampToEdge, MirroredRepeat };
+  // Filter, from the glTF sampler's minFilter: NEAREST -> Nearest (level 0, nearest texel),
+  // LINEAR -> Bilinear (level 0), any *_MIPMAP_* or none given -> Trilinear (mip chain).
+  enum class Filter : uint8_t { Nearest, Bilinear, Trilinear };
+  // One mip level below level 0: linear RGBA floats, width*height*4, row 0 = v 0.
+  struct Level {
+    int width = 0;
+    int height = 0;
+    std::vector<float> texels;
+  };
+
   std::string name;
   int width = 0;
   int height = 0;
   std::vector<float> texels;  // width*height*4, row 0 = the image's top row (glTF v = 0)
+  Wrap wrapS = Wrap::Repeat;
+  Wrap wrapT = Wrap::Repeat;
+  Filter filter = Filter::Trilinear;
+  // Levels 1..n (n = floor(log2(max(width, height))), the last 1x1), each the area average of
+  // the one above (cavern/scene/Mipmap.h); the loader fills it. Empty: not built (TextureViews
+  // then builds the chain itself).
+  std::vector<Level> mips;
+  // Legacy, kept in sync by the loader: repeatS == (wrapS != ClampToEdge), same for T. Code that
+  // sets only these still works: a wrap left at Repeat with its repeat flag false is read as
+  // ClampToEdge (TextureViews, like raster::TextureView).
   bool repeatS = true;
   bool repeatT = true;
 };
