@@ -13,7 +13,7 @@
 namespace cavern::oracle {
 
 struct BvhNode {
-  Vec3d lower{0.0};    // box of its items (exact min/max of their boxes), metres
+  Vec3d lower{0.0};  // box of its items (exact min/max of their boxes), metres
   Vec3d upper{0.0};
   uint32_t first = 0;  // leaf: first index into Bvh::order(); inner: index of the second child
   uint32_t count = 0;  // leaf: number of items; 0: inner node (first child at this index + 1)

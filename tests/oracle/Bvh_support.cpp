@@ -31,8 +31,8 @@ void Bvh::build(std::span<const Aabb> boxes) {
   buildRange(boxes, centroids, 0, static_cast<uint32_t>(boxes.size()), 0);
 }
 
-uint32_t Bvh::buildRange(std::span<const Aabb> boxes, const std::vector<Vec3d>& centroids, uint32_t begin,
-                         uint32_t end, int depth) {
+uint32_t Bvh::buildRange(std::span<const Aabb> boxes, const std::vector<Vec3d>& centroids, uint32_t begin, uint32_t end,
+                         int depth) {
   const uint32_t self = static_cast<uint32_t>(mNodes.size());
   mNodes.emplace_back();
   Aabb bounds, centreBounds;

@@ -69,8 +69,10 @@ void EdgeProximity::addSegment(Vec2d a, Vec2d b) {
     const double atMinor = p[minor] + s * (q[minor] - p[minor]);
     const int r0 = static_cast<int>(std::floor(atMinor - 0.5)) - 1;
     for (int r = r0; r <= r0 + 3; ++r) {
-      if (xMajor) mark(c, r, p, q);
-      else mark(r, c, p, q);
+      if (xMajor)
+        mark(c, r, p, q);
+      else
+        mark(r, c, p, q);
     }
   }
 }

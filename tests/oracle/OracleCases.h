@@ -45,8 +45,8 @@ DisplayConfig loadCave4();
 // One eye in front of one wall.
 struct OracleView {
   std::string name;
-  int wall = 0;             // index into DisplayConfig::walls
-  Vec3d eyeInRoom{0.0};     // metres
+  int wall = 0;          // index into DisplayConfig::walls
+  Vec3d eyeInRoom{0.0};  // metres
   Eye eye = Eye::Mono;
 };
 // The suite's views of cave4: centred (default head, mono, front), the eye 5 cm from the front
@@ -65,32 +65,35 @@ struct RasterResult {
   raster::Target target;
   raster::Stats stats;
 };
-// Renders the view as a frame does (SceneDraws::build, rasterView, Rasterizer::render), ids
-// written; `samples` per pixel (1: the pixel centre; other counts only for controls).
-RasterResult rasterizeView(const Scene& scene, const DisplayConfig& cave, const OracleView& v, int samples = 1);
+// Renders the view as a frame does (SceneDraws::build, rasterView, Rasterizer::render), one
+// sample per pixel, ids written. For controls only, `imageShiftPx` moves the whole image by that
+// many pixels (x right, y down) through clipFromEye, as a rasterizer sampling off the pixel
+// centres would.
+RasterResult rasterizeView(const Scene& scene, const DisplayConfig& cave, const OracleView& v,
+                           const Vec2d& imageShiftPx = Vec2d(0.0));
 
 // One pixel where the two disagree, with what each saw.
 struct Mismatch {
   int x = 0, y = 0;
   uint32_t oracleId = NO_HIT, rasterId = NO_HIT;
-  double oracleDepth = 0;        // nearest hit, metres along the wall's normal from the eye (+inf none)
-  double oracleSecondDepth = 0;  // second-nearest, same units
-  double rasterDepth = 0;        // n / (the rasterizer's reversed-Z depth), metres (+inf none)
-  double rasterIdDepth = 0;      // where the oracle's ray meets the rasterizer's triangle (NaN: misses it)
-  bool rasterIdAccepted = false; // and the oracle could return it there (front side, beyond near)
+  double oracleDepth = 0;         // nearest hit, metres along the wall's normal from the eye (+inf none)
+  double oracleSecondDepth = 0;   // second-nearest, same units
+  double rasterDepth = 0;         // n / (the rasterizer's reversed-Z depth), metres (+inf none)
+  double rasterIdDepth = 0;       // where the oracle's ray meets the rasterizer's triangle (NaN: misses it)
+  bool rasterIdAccepted = false;  // and the oracle could return it there (front side, beyond near)
   bool nearEdge = false;
   double relativeGap = 0;
 };
 
 struct Comparison {
   size_t pixels = 0;
-  size_t agreeRaw = 0;      // ids equal
-  size_t agree = 0;         // ids equal, or the rasterizer's triangle is one the oracle's ray meets
-                            // (front side, beyond the near plane) within DEPTH_GAP_REL of the
-                            // nearest hit: coplanar or nearly coplanar surfaces, either is right
-  size_t strict = 0;        // centre > EDGE_RADIUS_PX from every edge and gap > DEPTH_GAP_REL
+  size_t agreeRaw = 0;  // ids equal
+  size_t agree = 0;     // ids equal, or the rasterizer's triangle is one the oracle's ray meets
+                        // (front side, beyond the near plane) within DEPTH_GAP_REL of the
+                        // nearest hit: coplanar or nearly coplanar surfaces, either is right
+  size_t strict = 0;    // centre > EDGE_RADIUS_PX from every edge and gap > DEPTH_GAP_REL
   size_t strictAgree = 0;
-  size_t nearEdge = 0;      // excluded from the strict set by the edge rule
+  size_t nearEdge = 0;        // excluded from the strict set by the edge rule
   size_t depthAmbiguous = 0;  // excluded by the depth rule (not near an edge)
   size_t oracleCovered = 0;   // pixels where the oracle hit something
   size_t rasterCovered = 0;

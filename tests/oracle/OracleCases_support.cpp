@@ -30,7 +30,9 @@ Mat4d translation(const Vec3d& t) {
   m[3] = Vec4d(t, 1.0);
   return m;
 }
-Mat4d rotation(double degrees, const Vec3d& axis) { return Mat4d(glm::mat3_cast(glm::angleAxis(degrees * DEG, glm::normalize(axis)))); }
+Mat4d rotation(double degrees, const Vec3d& axis) {
+  return Mat4d(glm::mat3_cast(glm::angleAxis(degrees * DEG, glm::normalize(axis))));
+}
 Mat4d scaling(const Vec3d& s) {
   Mat4d m(1.0);
   m[0][0] = s.x;
@@ -114,13 +116,14 @@ Scene interpenetratingScene() {
   twoSided.name = "double-sided";
   twoSided.doubleSided = true;
   s.materials = {single, twoSided};
-  s.meshes.push_back(cubeMesh(0));                                                                      // 0
+  s.meshes.push_back(cubeMesh(0));                                                                          // 0
   s.meshes.push_back(quadMesh({-0.4f, -0.3f, 0}, {0.4f, -0.3f, 0}, {0.4f, 0.3f, 0}, {-0.4f, 0.3f, 0}, 1));  // 1
-  s.meshes.push_back(soupMesh(400, 0.9f, 0.35f, 5150, 1));                                               // 2
-  s.meshes.push_back(soupMesh(300, 0.7f, 0.3f, 5151, 0));                                                // 3
+  s.meshes.push_back(soupMesh(400, 0.9f, 0.35f, 5150, 1));                                                  // 2
+  s.meshes.push_back(soupMesh(300, 0.7f, 0.3f, 5151, 0));                                                   // 3
   // A quad reaching from beside the near-view eye (z = -1.40) to far beyond the front wall, so
   // that it crosses the near plane of the eye 5 cm from the wall.
-  s.meshes.push_back(quadMesh({-0.5f, 0.25f, -1.40f}, {1.0f, 0.25f, -1.40f}, {1.0f, 0.95f, -2.6f}, {-0.5f, 0.95f, -2.6f}, 1));  // 4
+  s.meshes.push_back(
+      quadMesh({-0.5f, 0.25f, -1.40f}, {1.0f, 0.25f, -1.40f}, {1.0f, 0.95f, -2.6f}, {-0.5f, 0.95f, -2.6f}, 1));  // 4
   struct Placed {
     int mesh;
     Mat4d roomFromModel;
@@ -130,12 +133,14 @@ Scene interpenetratingScene() {
       {0, translation({0.0, -0.2, -0.3}) * rotation(20, {0, 1, 0}) * scaling(Vec3d(0.6)), "boxA"},
       {0, translation({0.15, -0.1, -0.2}) * rotation(35, {1, 0, 0}) * scaling({0.3, 0.9, 0.3}), "boxB through boxA"},
       {0, translation({-0.6, 0.0, -0.5}) * rotation(-15, {0, 1, 1}) * scaling({-0.4, 0.4, 0.4}), "mirrored box"},
-      {0, translation({-0.45, 0.05, -0.45}) * rotation(40, {1, 1, 0}) * scaling(Vec3d(0.3)), "box through the mirrored box"},
+      {0, translation({-0.45, 0.05, -0.45}) * rotation(40, {1, 1, 0}) * scaling(Vec3d(0.3)),
+       "box through the mirrored box"},
       {1, translation({0.6, 0.2, -0.8}) * rotation(30, {0, 1, 0}), "quad X1"},
       {1, translation({0.6, 0.2, -0.8}) * rotation(-40, {0, 1, 0}) * rotation(20, {1, 0, 0}), "quad X2"},
       {2, translation({0.0, 0.1, -2.2}), "double-sided soup beyond the front wall"},
       {3, translation({0.2, -0.4, 0.4}) * rotation(10, {1, 2, 3}), "single-sided soup near the floor"},
-      {0, translation({0.8, -0.5, 0.5}) * rotation(25, {1, 0, 1}) * scaling({-0.5, 0.3, 0.4}), "mirrored box near the right wall"},
+      {0, translation({0.8, -0.5, 0.5}) * rotation(25, {1, 0, 1}) * scaling({-0.5, 0.3, 0.4}),
+       "mirrored box near the right wall"},
       {4, Mat4d(1.0), "quad through the near plane"},
   };
   uint32_t next = 0;
@@ -156,14 +161,22 @@ Scene interpenetratingScene() {
 
 std::string sceneName(OracleScene s) {
   switch (s) {
-    case OracleScene::Default: return "default";
-    case OracleScene::Engine: return "2CylinderEngine";
-    case OracleScene::EngineFront: return "2CylinderEngine_front";
-    case OracleScene::EngineMirroredFront: return "2CylinderEngine_mirrored_front";
-    case OracleScene::EngineNear: return "2CylinderEngine_near";
-    case OracleScene::BoxTextured: return "BoxTextured";
-    case OracleScene::BoxTexturedNear: return "BoxTextured_near";
-    case OracleScene::Interpenetrating: return "interpenetrating";
+    case OracleScene::Default:
+      return "default";
+    case OracleScene::Engine:
+      return "2CylinderEngine";
+    case OracleScene::EngineFront:
+      return "2CylinderEngine_front";
+    case OracleScene::EngineMirroredFront:
+      return "2CylinderEngine_mirrored_front";
+    case OracleScene::EngineNear:
+      return "2CylinderEngine_near";
+    case OracleScene::BoxTextured:
+      return "BoxTextured";
+    case OracleScene::BoxTexturedNear:
+      return "BoxTextured_near";
+    case OracleScene::Interpenetrating:
+      return "interpenetrating";
   }
   return "?";
 }
@@ -176,9 +189,12 @@ Scene makeOracleScene(OracleScene s) {
     return p;
   };
   switch (s) {
-    case OracleScene::Default: return makeDefaultScene();
-    case OracleScene::Engine: return loadGltf(ENGINE_GLB, Placement{});
-    case OracleScene::EngineFront: return loadGltf(ENGINE_GLB, placed(1.0, {0.0, 0.1, -1.0}));
+    case OracleScene::Default:
+      return makeDefaultScene();
+    case OracleScene::Engine:
+      return loadGltf(ENGINE_GLB, Placement{});
+    case OracleScene::EngineFront:
+      return loadGltf(ENGINE_GLB, placed(1.0, {0.0, 0.1, -1.0}));
     case OracleScene::EngineMirroredFront: {
       Scene scene = loadGltf(ENGINE_GLB, placed(1.0, {0.0, 0.1, -1.0}));
       const Mat4d mirrorX = scaling({-1.0, 1.0, 1.0});
@@ -188,10 +204,14 @@ Scene makeOracleScene(OracleScene s) {
       }
       return scene;
     }
-    case OracleScene::EngineNear: return loadGltf(ENGINE_GLB, placed(2.0, {0.25, 0.40, -1.80}));
-    case OracleScene::BoxTextured: return loadGltf(BOX_GLB, Placement{});
-    case OracleScene::BoxTexturedNear: return loadGltf(BOX_GLB, placed(0.6, {0.25, 0.45, -1.78}));
-    case OracleScene::Interpenetrating: return interpenetratingScene();
+    case OracleScene::EngineNear:
+      return loadGltf(ENGINE_GLB, placed(2.0, {0.25, 0.40, -1.80}));
+    case OracleScene::BoxTextured:
+      return loadGltf(BOX_GLB, Placement{});
+    case OracleScene::BoxTexturedNear:
+      return loadGltf(BOX_GLB, placed(0.6, {0.25, 0.45, -1.78}));
+    case OracleScene::Interpenetrating:
+      return interpenetratingScene();
   }
   throw std::logic_error("makeOracleScene: unknown scene");
 }
@@ -236,19 +256,27 @@ void scaledWallSize(const WallConfig& wall, int& width, int& height) {
   height = std::max(1, static_cast<int>(std::floor(wall.pixelHeight * s + 1e-9)));
 }
 
-RasterResult rasterizeView(const Scene& scene, const DisplayConfig& cave, const OracleView& v, int samples) {
+RasterResult rasterizeView(const Scene& scene, const DisplayConfig& cave, const OracleView& v,
+                           const Vec2d& imageShiftPx) {
   RasterResult r;
   const WallConfig& wall = cave.walls[v.wall];
   int width = 0, height = 0;
   scaledWallSize(wall, width, height);
   const Screen screen = cave.screenInRoom(wall, cave.viewer.defaultHead);
   r.view = computeViewSpec(screen, v.eyeInRoom, v.eye, cave.viewer.nearCap);
+  if (imageShiftPx != Vec2d(0.0)) {
+    // x/w += 2 dx / width, y/w -= 2 dy / height (clip y runs up, pixel y down).
+    Mat4d shift(1.0);
+    shift[3][0] = 2.0 * imageShiftPx.x / width;
+    shift[3][1] = -2.0 * imageShiftPx.y / height;
+    r.view.clipFromEye = shift * r.view.clipFromEye;
+  }
   r.wall = WallPixels::fromScreen(screen, width, height);
   const SceneDraws sceneDraws(scene);
   std::vector<raster::DrawItem> draws;
   sceneDraws.build(r.view, draws);
   raster::View rv = rasterView(r.view, width, height, sceneDraws.lights(r.view), scene.background);
-  rv.samples = samples;
+  rv.samples = 1;
   rv.writeIds = true;
   rv.writeDepth = true;
   raster::Rasterizer rasterizer;
@@ -260,8 +288,8 @@ Comparison compareIds(const OracleImage& oracle, const RasterResult& raster, con
                       const Vec3d& eyeInRoom, double nearDistance, size_t keep) {
   Comparison c;
   const raster::Target& t = raster.target;
-  const bool sizesMatch = t.width == oracle.width && t.height == oracle.height &&
-                          t.id.size() == oracle.id.size() && t.depth.size() == oracle.id.size();
+  const bool sizesMatch = t.width == oracle.width && t.height == oracle.height && t.id.size() == oracle.id.size() &&
+                          t.depth.size() == oracle.id.size();
   EXPECT_TRUE(sizesMatch) << "rasterizer target " << t.width << "x" << t.height << " (" << t.id.size()
                           << " ids), oracle " << oracle.width << "x" << oracle.height;
   if (!sizesMatch) return c;
@@ -270,7 +298,8 @@ Comparison compareIds(const OracleImage& oracle, const RasterResult& raster, con
   // Where depths tie, the rasterizer may draw any surface the ray meets within the gap.
   auto tiedSurface = [&](size_t i) {
     const int x = static_cast<int>(i % oracle.width), y = static_cast<int>(i / oracle.width);
-    const RayCaster::PrimitiveHit p = caster.hitPrimitive(t.id[i], eyeInRoom, raster.wall.pixelCentre(x, y) - eyeInRoom, tMin);
+    const RayCaster::PrimitiveHit p =
+        caster.hitPrimitive(t.id[i], eyeInRoom, raster.wall.pixelCentre(x, y) - eyeInRoom, tMin);
     return p.accepted && (p.t - oracle.nearestT[i]) <= DEPTH_GAP_REL * oracle.nearestT[i];
   };
   auto describe = [&](size_t i) {
@@ -282,7 +311,8 @@ Comparison compareIds(const OracleImage& oracle, const RasterResult& raster, con
     m.oracleDepth = oracle.nearestT[i] * eyeHeight;
     m.oracleSecondDepth = oracle.secondT[i] * eyeHeight;
     m.rasterDepth = t.depth[i] > 0.0f ? raster.view.nearPlane / t.depth[i] : INFINITY;
-    const RayCaster::PrimitiveHit p = caster.hitPrimitive(m.rasterId, eyeInRoom, raster.wall.pixelCentre(m.x, m.y) - eyeInRoom, tMin);
+    const RayCaster::PrimitiveHit p =
+        caster.hitPrimitive(m.rasterId, eyeInRoom, raster.wall.pixelCentre(m.x, m.y) - eyeInRoom, tMin);
     m.rasterIdDepth = p.hit ? p.t * eyeHeight : NAN;
     m.rasterIdAccepted = p.accepted;
     m.nearEdge = oracle.nearEdge[i] != 0;
@@ -298,8 +328,10 @@ Comparison compareIds(const OracleImage& oracle, const RasterResult& raster, con
     c.agree += same || (ambiguousDepth && t.id[i] != raster::NO_PRIMITIVE && tiedSurface(i));
     c.oracleCovered += oracle.id[i] != NO_HIT;
     c.rasterCovered += t.id[i] != raster::NO_PRIMITIVE;
-    if (edge) ++c.nearEdge;
-    else if (ambiguousDepth) ++c.depthAmbiguous;
+    if (edge)
+      ++c.nearEdge;
+    else if (ambiguousDepth)
+      ++c.depthAmbiguous;
     const bool strict = !edge && !ambiguousDepth;
     if (strict) {
       ++c.strict;
@@ -320,19 +352,22 @@ void printMismatch(const char* kind, const Mismatch& m) {
   else
     std::snprintf(there, sizeof there, "the oracle's ray meets that triangle at %.9g m%s", m.rasterIdDepth,
                   m.rasterIdAccepted ? "" : ", but as a back face or before the near plane");
-  std::printf("    %s pixel (%d, %d): oracle id %u at %.9g m (next %.9g m, gap %.3g), rasterizer id %u at %.9g m (%s), "
-              "near edge %d\n",
-              kind, m.x, m.y, m.oracleId, m.oracleDepth, m.oracleSecondDepth, m.relativeGap, m.rasterId, m.rasterDepth,
-              there, int(m.nearEdge));
+  std::printf(
+      "    %s pixel (%d, %d): oracle id %u at %.9g m (next %.9g m, gap %.3g), rasterizer id %u at %.9g m (%s), "
+      "near edge %d\n",
+      kind, m.x, m.y, m.oracleId, m.oracleDepth, m.oracleSecondDepth, m.relativeGap, m.rasterId, m.rasterDepth, there,
+      int(m.nearEdge));
 }
 }  // namespace
 
 void reportComparison(const std::string& what, const Comparison& c) {
   std::printf(
-      "oracle %s: %zu px, agree %zu (%.5f %%; ids equal %zu), strict %zu (%.2f %% of px) of which agree %zu, mismatches %zu; "
+      "oracle %s: %zu px, agree %zu (%.5f %%; ids equal %zu), strict %zu (%.2f %% of px) of which agree %zu, "
+      "mismatches %zu; "
       "excluded: near edge %zu, depth gap <= 1e-5 %zu; covered: oracle %zu, rasterizer %zu\n",
-      what.c_str(), c.pixels, c.agree, 100.0 * c.agreement(), c.agreeRaw, c.strict, c.pixels ? 100.0 * c.strict / c.pixels : 0.0,
-      c.strictAgree, c.strict - c.strictAgree, c.nearEdge, c.depthAmbiguous, c.oracleCovered, c.rasterCovered);
+      what.c_str(), c.pixels, c.agree, 100.0 * c.agreement(), c.agreeRaw, c.strict,
+      c.pixels ? 100.0 * c.strict / c.pixels : 0.0, c.strictAgree, c.strict - c.strictAgree, c.nearEdge,
+      c.depthAmbiguous, c.oracleCovered, c.rasterCovered);
   for (const Mismatch& m : c.strictMismatches) printMismatch("STRICT", m);
   for (const Mismatch& m : c.otherMismatches) printMismatch("excluded", m);
   std::fflush(stdout);

@@ -12,12 +12,12 @@ namespace cavern::oracle {
 // (0,0) is the top-left pixel, centres at +0.5, x along lowerLeft -> lowerRight, y downwards
 // from upperLeft to lowerLeft.
 struct WallPixels {
-  Vec3d lowerLeft{0.0};   // metres, room frame
-  Vec3d across{0.0};      // lowerRight - lowerLeft, metres
-  Vec3d upwards{0.0};     // upperLeft - lowerLeft, metres
-  Vec3d normal{0.0};      // unit, across x upwards: out of the image towards the viewer
-  int width = 0;          // pixels
-  int height = 0;         // pixels
+  Vec3d lowerLeft{0.0};  // metres, room frame
+  Vec3d across{0.0};     // lowerRight - lowerLeft, metres
+  Vec3d upwards{0.0};    // upperLeft - lowerLeft, metres
+  Vec3d normal{0.0};     // unit, across x upwards: out of the image towards the viewer
+  int width = 0;         // pixels
+  int height = 0;        // pixels
 
   static WallPixels fromScreen(const Screen& s, int width, int height) {
     WallPixels w;
@@ -41,8 +41,9 @@ struct WallPixels {
   double heightAbove(const Vec3d& p) const { return glm::dot(p - lowerLeft, normal); }
 
   // Pixel coordinates (px right, py down) where the line from `eye` through `p` meets the wall
-  // plane. Needs the eye in front of the plane and p nearer the plane than the eye is (or
-  // beyond it): heightAbove(eye) > heightAbove(p).
+  // plane (the corners make a right angle, as Screen guarantees, so the two axes separate).
+  // Needs the eye in front of the plane and p nearer the plane than the eye is (or beyond it):
+  // heightAbove(eye) > heightAbove(p).
   Vec2d project(const Vec3d& eye, const Vec3d& p) const {
     const double eyeHeight = heightAbove(eye);
     const double s = eyeHeight / (eyeHeight - heightAbove(p));

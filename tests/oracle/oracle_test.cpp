@@ -48,14 +48,16 @@ TEST_P(OracleIds, AgreeWithRayCaster) {
 // centre) are below the front wall's view from the default head, so they are also placed before
 // the front wall, mirrored, and right before the eye 5 cm from the front wall.
 std::vector<Case> allCases() {
-  const std::vector<const char*> all = {"centred_front", "near_front_5cm", "corner_right", "corner_floor",
+  const std::vector<const char*> all = {"centred_front",  "near_front_5cm",    "corner_right",      "corner_floor",
                                         "floor_left_eye", "stereo_left_front", "stereo_right_front"};
   std::vector<Case> cases;
   for (const char* v : all) cases.push_back({OracleScene::Default, v});
   for (const char* v : all) cases.push_back({OracleScene::Interpenetrating, v});
   for (const char* v : {"corner_right", "corner_floor", "floor_left_eye"}) cases.push_back({OracleScene::Engine, v});
-  for (const char* v : {"centred_front", "stereo_left_front", "stereo_right_front"}) cases.push_back({OracleScene::EngineFront, v});
-  for (const char* v : {"centred_front", "stereo_right_front", "corner_right"}) cases.push_back({OracleScene::EngineMirroredFront, v});
+  for (const char* v : {"centred_front", "stereo_left_front", "stereo_right_front"})
+    cases.push_back({OracleScene::EngineFront, v});
+  for (const char* v : {"centred_front", "stereo_right_front", "corner_right"})
+    cases.push_back({OracleScene::EngineMirroredFront, v});
   cases.push_back({OracleScene::EngineNear, "near_front_5cm"});
   for (const char* v : all)
     if (std::string(v) != "near_front_5cm") cases.push_back({OracleScene::BoxTextured, v});

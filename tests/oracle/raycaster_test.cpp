@@ -27,7 +27,8 @@ Scene oneMeshScene(const std::vector<float>& positions, const std::vector<uint32
   m.normals.assign(positions.size(), 0.0f);
   m.indices = indices;
   m.material = 0;
-  for (size_t i = 0; i + 2 < positions.size(); i += 3) m.bounds.extend(Vec3d(positions[i], positions[i + 1], positions[i + 2]));
+  for (size_t i = 0; i + 2 < positions.size(); i += 3)
+    m.bounds.extend(Vec3d(positions[i], positions[i + 1], positions[i + 2]));
   s.meshes.push_back(m);
   Instance inst;
   inst.mesh = 0;
@@ -101,8 +102,10 @@ TEST(OracleRayCaster, RaysThroughSharedVerticesAndEdgesNeverSlipThrough) {
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
-      if ((i + j) % 2) idx.insert(idx.end(), {a, b, d, a, d, c});
-      else idx.insert(idx.end(), {a, b, c, b, d, c});
+      if ((i + j) % 2)
+        idx.insert(idx.end(), {a, b, d, a, d, c});
+      else
+        idx.insert(idx.end(), {a, b, c, b, d, c});
     }
   const Scene scene = oneMeshScene(pos, idx, false);
   const RayCaster caster(scene);
