@@ -14,6 +14,25 @@ target_link_libraries(cavern_scene PUBLIC cavern_base cavern_math PRIVATE TinyGL
 
 cavern_module(cavern_raster ${CMAKE_CURRENT_SOURCE_DIR}/raster)
 target_link_libraries(cavern_raster PUBLIC cavern_math)
+# One SIMD path per build (engine/raster/Simd.h): AVX2 maps eight-lane vectors to ymm registers,
+# SSE2 to pairs of xmm registers. Both give bit-identical images (no FMA, exact IEEE operations),
+# so nodes of a cluster may differ; AUTO picks AVX2 when the build machine runs it.
+set(CAVERN_SIMD "AUTO" CACHE STRING "Rasterizer SIMD path: AUTO, AVX2 or SSE2")
+if(CAVERN_SIMD STREQUAL "AUTO")
+  include(CheckCXXSourceRuns)
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }" CAVERN_HOST_HAS_AVX2)
+  if(CAVERN_HOST_HAS_AVX2)
+    set(_simd AVX2)
+  else()
+    set(_simd SSE2)
+  endif()
+else()
+  set(_simd ${CAVERN_SIMD})
+endif()
+if(_simd STREQUAL "AVX2")
+  target_compile_options(cavern_raster PRIVATE -mavx2)
+endif()
+message(STATUS "cavern rasterizer SIMD path: ${_simd}")
 
 cavern_module(cavern_frame ${CMAKE_CURRENT_SOURCE_DIR}/frame)
 target_link_libraries(cavern_frame PUBLIC cavern_display cavern_scene cavern_raster)

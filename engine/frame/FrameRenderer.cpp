@@ -1,11 +1,7 @@
-// Frame rendering: per-wall, per-eye views from one head sample, spread over a small worker pool.
+// Frame rendering: per-wall, per-eye views from one head sample, rendered as one rasterizer batch.
 #include "cavern/frame/FrameRenderer.h"
 
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
-#include <thread>
 
 #include "cavern/display/Projection.h"
 
@@ -17,77 +13,11 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-// A persistent pool: each frame, workers pull view indices from an atomic cursor.
-struct FrameRenderer::Workers {
-  std::vector<std::thread> threads;
-  std::vector<std::vector<raster::DrawItem>> scratch;
-  std::mutex mutex;
-  std::condition_variable wake, done;
-  std::atomic<size_t> cursor{0};
-  size_t generation = 0, finished = 0;
-  bool stop = false;
-  Frame* frame = nullptr;
-  FrameRenderer* owner = nullptr;
-
-  void run(size_t self) {
-    size_t seen = 0;
-    for (;;) {
-      {
-        std::unique_lock lock(mutex);
-        wake.wait(lock, [&] { return stop || generation != seen; });
-        if (stop) return;
-        seen = generation;
-      }
-      for (;;) {
-        const size_t i = cursor.fetch_add(1);
-        if (i >= frame->views.size()) break;
-        owner->renderView(frame->views[i], scratch[self]);
-      }
-      std::lock_guard lock(mutex);
-      if (++finished == threads.size()) done.notify_one();
-    }
-  }
-};
-
 FrameRenderer::FrameRenderer(const DisplayConfig& display, const Scene& scene, FrameRendererOptions opts)
-    : mDisplay(&display), mDraws(scene), mBackground(scene.background) {
-  if (opts.threads > 0) {
-    mWorkers = std::make_unique<Workers>();
-    mWorkers->owner = this;
-    mWorkers->scratch.resize(opts.threads);
-    for (int i = 0; i < opts.threads; ++i) mWorkers->threads.emplace_back([this, i] { mWorkers->run(i); });
-  }
-}
+    : mDisplay(&display), mDraws(scene), mBackground(scene.background), mOptions(opts),
+      mRasterizer(raster::RasterizerOptions{opts.threads}) {}
 
-FrameRenderer::~FrameRenderer() {
-  if (!mWorkers) return;
-  {
-    std::lock_guard lock(mWorkers->mutex);
-    mWorkers->stop = true;
-  }
-  mWorkers->wake.notify_all();
-  for (auto& t : mWorkers->threads) t.join();
-}
-
-void FrameRenderer::renderView(WallEyeView& v, std::vector<raster::DrawItem>& scratch) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const WallConfig& wall = mDisplay->walls[v.wall];
-  v.stats = raster::Stats{};
-  raster::Rasterizer rasterizer;
-  if (!v.view.visible) {
-    // Not visible (eye on or behind the plane): never rendered, never mirrored; cleared image.
-    raster::View cleared;
-    cleared.width = wall.pixelWidth;
-    cleared.height = wall.pixelHeight;
-    cleared.clearColour = mBackground;
-    rasterizer.render(cleared, {}, v.target, &v.stats);
-  } else {
-    mDraws.build(v.view, scratch);
-    const raster::View rv = rasterView(v.view, wall.pixelWidth, wall.pixelHeight, mDraws.lights(v.view), mBackground);
-    rasterizer.render(rv, scratch, v.target, &v.stats);
-  }
-  v.renderMs = msSince(t0);
-}
+FrameRenderer::~FrameRenderer() = default;
 
 void FrameRenderer::render(const Pose& roomFromHead, Frame& frame) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -96,30 +26,43 @@ void FrameRenderer::render(const Pose& roomFromHead, Frame& frame) {
   const std::vector<Eye> eyes = viewer.eyes.eyes();
   frame.roomFromHead = roomFromHead;
   frame.views.resize(d.walls.size() * eyes.size());
+  mDrawLists.resize(frame.views.size());
+  mRasterViews.resize(frame.views.size());
+  mJobs.resize(frame.views.size());
   size_t k = 0;
   for (size_t w = 0; w < d.walls.size(); ++w) {
-    const Screen screen = d.screenInRoom(d.walls[w], roomFromHead);
+    const WallConfig& wall = d.walls[w];
+    const Screen screen = d.screenInRoom(wall, roomFromHead);
     for (Eye e : eyes) {
-      WallEyeView& v = frame.views[k++];
+      WallEyeView& v = frame.views[k];
       v.wall = static_cast<int>(w);
       v.eye = e;
       v.view = computeViewSpec(screen, viewer.eyeInRoom(e), e, d.viewer.nearCap);
+      v.stats = raster::Stats{};
+      raster::View& rv = mRasterViews[k];
+      std::vector<raster::DrawItem>& draws = mDrawLists[k];
+      draws.clear();
+      if (v.view.visible) {
+        // Visible: the scene's draws for this eye. Not visible (eye on or behind the plane):
+        // never rendered, never mirrored; a cleared image.
+        mDraws.build(v.view, draws);
+        rv = rasterView(v.view, wall.pixelWidth, wall.pixelHeight, mDraws.lights(v.view), mBackground);
+      } else {
+        rv = raster::View{};
+        rv.width = wall.pixelWidth;
+        rv.height = wall.pixelHeight;
+        rv.clearColour = mBackground;
+      }
+      rv.samples = mOptions.samples;
+      rv.writeDepth = mOptions.depth;
+      rv.writeIds = mOptions.ids;
+      mJobs[k] = raster::ViewJob{&rv, draws, &v.target, &v.stats};
+      ++k;
     }
   }
-  if (mWorkers) {
-    {
-      std::lock_guard lock(mWorkers->mutex);
-      mWorkers->frame = &frame;
-      mWorkers->cursor = 0;
-      mWorkers->finished = 0;
-      ++mWorkers->generation;
-    }
-    mWorkers->wake.notify_all();
-    std::unique_lock lock(mWorkers->mutex);
-    mWorkers->done.wait(lock, [&] { return mWorkers->finished == mWorkers->threads.size(); });
-  } else {
-    for (WallEyeView& v : frame.views) renderView(v, mScratch);
-  }
+  mRasterizer.render(mJobs);
+  for (WallEyeView& v : frame.views)
+    v.renderMs = double(v.stats.nsFrontEnd + v.stats.nsRaster + v.stats.nsResolve) * 1e-6;
   frame.renderMs = msSince(t0);
 }
 

@@ -35,13 +35,16 @@ inline constexpr uint32_t OUT_CLIP_MASK =
 // The clip planes, in the order the clipper applies them (bit i of OUT_CLIP_MASK order).
 inline constexpr int CLIP_PLANE_COUNT = 5;
 
-// A vertex after the transform stage (float, as streamed).
+// A vertex after the transform stage (float, as streamed). The screen fields are valid only
+// when the vertex is inside every clip plane (outcode & OUT_CLIP_MASK == 0): then w >= n > 0.
 struct TransformedVertex {
   Vec4f clip{0.0f};         // clip frame of the view
   Vec3f eyePosition{0.0f};  // eye frame, metres
   Vec3f eyeNormal{0.0f};    // eye frame, not normalized (zero when the draw has no normals)
   Vec2f uv{0.0f};
   uint32_t outcode = 0;     // OutcodeBit set
+  int32_t sx = 0, sy = 0;   // snapped pixel position, 1/SUBPIXEL_ONE px (pixel (0,0) top-left)
+  double px = 0, py = 0;    // unsnapped pixel position (interpolation planes use the true geometry)
 };
 
 // A vertex inside the clipper and triangle set-up (double: intersections must be reproducible).
@@ -63,6 +66,11 @@ struct ViewConstants {
   std::array<Vec4d, 5> eyePlanes{};
   ShadingMode mode = ShadingMode::Lit;
   bool writeSurface = false;
+  int samples = 1;
+  // Largest |offset| of a sample from its pixel centre, sub-pixel units (0 for one sample).
+  int32_t sampleReach = 0;
+  int32_t sampleSubX[MAX_SAMPLES] = {}, sampleSubY[MAX_SAMPLES] = {};  // offsets, sub-pixel units
+  float sampleX[MAX_SAMPLES] = {}, sampleY[MAX_SAMPLES] = {};          // offsets, pixels
 };
 
 // Signed distance-like value of a clip vertex to clip plane `plane` (0..4, OUT_CLIP_MASK order);
@@ -76,6 +84,14 @@ inline double clipPlaneDistance(int plane, double x, double y, double z, double 
     case 3: return view.guardY * w + y;
     default: return view.guardY * w - y;
   }
+}
+
+// Pixel position of a clip-space point, (x/w + 1) W/2 and (1 - y/w) H/2, in double; the one
+// formula both the transform stage and the clipped-polygon set-up use (so they snap alike).
+inline void pixelFromClip(double x, double y, double w, const ViewConstants& view, double& px,
+                          double& py) noexcept {
+  px = (x / w + 1.0) * (0.5 * view.width);
+  py = (1.0 - y / w) * (0.5 * view.height);
 }
 
 // A pixel rectangle [x0, x1) x [y0, y1) in viewport pixels.

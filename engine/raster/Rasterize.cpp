@@ -1,128 +1,337 @@
-// Scan conversion: block traversal of set-up triangles, depth test, per-fragment writes.
+// Scan conversion inside one tile: 8x8 blocks, eight-lane rows, per-sample coverage and depth.
 #include "Rasterize.h"
 
+#include <bit>
 #include <cmath>
 
+#include "Simd.h"
 #include "Srgb.h"
+#include "TextureSampler.h"
 
 namespace cavern::raster {
 
+using simd::splat;
+using simd::splati;
+using simd::vf8;
+using simd::vi8;
+using simd::vu8;
+
+TileBuffers::TileBuffers()
+    : depth(size_t(MAX_SAMPLES) * TILE_PIXELS), colour(size_t(MAX_SAMPLES) * TILE_PIXELS),
+      id(TILE_PIXELS), count(size_t(MAX_SAMPLES) * TILE_PIXELS) {}
+
 namespace {
 
-// Visits every covered pixel centre of t inside rect in BLOCK_SIZE blocks: a block outside one
-// edge (at all four corner samples) is skipped, a block inside all three needs no per-pixel
-// edge test; otherwise edge values are stepped incrementally per pixel. fragment(x, y) is
-// inlined (a template, no indirect call per pixel).
-template <class Fragment>
-void traverse(const SetupTriangle& t, const PixelRect& clipRect, Fragment&& fragment) noexcept {
-  const PixelRect r = intersect(clipRect, t.bounds);
-  if (r.empty()) return;
+int64_t absI(int64_t a) noexcept { return a < 0 ? -a : a; }
+
+// Per (triangle, tile): constants of the row loop.
+struct TriangleInTile {
+  const TriangleRecord* t;
+  const DrawState* d;
+  const ViewConstants* view;
+  int samples;
+  bool coverage, blend, mask, textured, phong, flatColour;
+  int32_t sampleOffset[3][MAX_SAMPLES];  // edge change from the centre to sample s (fits: |.| < 2^31)
+  float depthOffset[MAX_SAMPLES];        // depth change from the centre to sample s
+  float qDx[3], depthDx;
+  // Texture derivative constants: N = sum q_k u_k is linear, du/dx = (dN/dx - u dD/dx) / D.
+  float nuDx = 0, nuDy = 0, nvDx = 0, nvDy = 0, dDx = 0, dDy = 0;
+};
+
+// Coverage of the eight pixels (bx .. bx+7, y) by sample s, from 64-bit edge values at (bx, y).
+vi8 coverage64(const TriangleInTile& c, const int64_t e[3], int s, vi8 valid) noexcept {
+  const TriangleRecord& t = *c.t;
+  vi8 m = splati(0);
+  for (int j = 0; j < simd::LANES; ++j) {
+    bool in = true;
+    for (int k = 0; k < 3; ++k)
+      in &= e[k] + int64_t(j) * t.edgeA[k] + int64_t(c.sampleOffset[k][s]) >= 0;
+    m[j] = in ? -1 : 0;
+  }
+  return m & valid;
+}
+
+vi8 coverage32(const TriangleInTile& c, const int64_t e[3], int s, vi8 valid) noexcept {
+  const TriangleRecord& t = *c.t;
+  const vi8 lane = simd::laneIndexi();
+  const vi8 e0 = splati(int32_t(e[0] + c.sampleOffset[0][s])) + lane * int32_t(t.edgeA[0]);
+  const vi8 e1 = splati(int32_t(e[1] + c.sampleOffset[1][s])) + lane * int32_t(t.edgeA[1]);
+  const vi8 e2 = splati(int32_t(e[2] + c.sampleOffset[2][s])) + lane * int32_t(t.edgeA[2]);
+  return ((e0 | e1 | e2) >= 0) & valid;
+}
+
+uint32_t packLane(const vf8 rgba[4], int j) noexcept {
+  return packSrgba8(Vec4f(rgba[0][j], rgba[1][j], rgba[2][j], rgba[3][j]));
+}
+
+// Shades the pixels (bx + j, y) for the lanes in `active`; returns linear RGBA and, when the
+// surface is wanted, eye position / normal / uv.
+struct Shaded {
+  vf8 rgba[4];
+  vf8 position[3], normal[3], uv[2];
+};
+
+void shadeRow(const TriangleInTile& c, int bx, int y, uint32_t active, Shaded& out) noexcept {
+  const TriangleRecord& t = *c.t;
+  const DrawState& d = *c.d;
+  const double rx = double(bx - t.originX), ry = double(y - t.originY);
+  const vf8 lane = simd::laneIndex();
+  vf8 q[3];
+  for (int k = 0; k < 3; ++k) {
+    const float row = float(t.q[k][0] + t.q[k][1] * rx + t.q[k][2] * ry);
+    q[k] = simd::vmax(splat(row) + lane * splat(c.qDx[k]), splat(0.0f));
+  }
+  vf8 sum = q[0] + q[1] + q[2];
+  const vi8 degenerate = !(sum > splat(0.0f));
+  for (int k = 0; k < 3; ++k) q[k] = simd::select(degenerate, splat(1.0f), q[k]);
+  sum = simd::select(degenerate, splat(3.0f), sum);
+  const vf8 inv = splat(1.0f) / sum;
+  const vf8 b[3] = {q[0] * inv, q[1] * inv, q[2] * inv};
+  auto varying = [&](int m) {
+    return b[0] * splat(t.varyings[0][m]) + b[1] * splat(t.varyings[1][m]) + b[2] * splat(t.varyings[2][m]);
+  };
+  const bool needGeometry = c.phong || c.view->writeSurface;
+  if (needGeometry) {
+    for (int i = 0; i < 3; ++i) out.position[i] = varying(VARYING_EYE_POSITION + i);
+    const vf8 flip = splat(t.backFacing ? -1.0f : 1.0f);
+    vf8 n[3];
+    for (int i = 0; i < 3; ++i) n[i] = varying(VARYING_EYE_NORMAL + i);
+    const vf8 len = simd::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const vi8 ok = (len > splat(0.0f)) & (len < splat(INFINITY));
+    const vf8 scale = flip / simd::select(ok, len, splat(1.0f));
+    const vf8 pLen = simd::sqrt(out.position[0] * out.position[0] + out.position[1] * out.position[1] +
+                                out.position[2] * out.position[2]);
+    const vi8 pOk = pLen > splat(0.0f);
+    const vf8 pScale = splat(-1.0f) / simd::select(pOk, pLen, splat(1.0f));
+    for (int i = 0; i < 3; ++i) {
+      const vf8 fallback = simd::select(pOk, out.position[i] * pScale, splat(i == 2 ? 1.0f : 0.0f));
+      out.normal[i] = simd::select(ok, n[i] * scale, fallback);
+    }
+  }
+  if (c.textured || c.view->writeSurface)
+    for (int i = 0; i < 2; ++i) out.uv[i] = varying(VARYING_UV + i);
+
+  vf8 texel[4] = {splat(1.0f), splat(1.0f), splat(1.0f), splat(1.0f)};
+  if (c.textured) {
+    const TextureView& tex = *d.shade.texture;
+    const vf8 invSum = inv;
+    const vf8 dudx = (splat(c.nuDx) - out.uv[0] * splat(c.dDx)) * invSum;
+    const vf8 dudy = (splat(c.nuDy) - out.uv[0] * splat(c.dDy)) * invSum;
+    const vf8 dvdx = (splat(c.nvDx) - out.uv[1] * splat(c.dDx)) * invSum;
+    const vf8 dvdy = (splat(c.nvDy) - out.uv[1] * splat(c.dDy)) * invSum;
+    for (uint32_t m = active; m; m &= m - 1) {
+      const int j = std::countr_zero(m);
+      const float lod = textureLod(tex, dudx[j], dvdx[j], dudy[j], dvdy[j]);
+      const Vec4f s = sampleTexture(tex, d.filter, out.uv[0][j], out.uv[1][j], lod);
+      texel[0][j] = s.r;
+      texel[1][j] = s.g;
+      texel[2][j] = s.b;
+      texel[3][j] = s.a;
+    }
+  }
+
+  if (c.phong) {
+    const Vec4f& f = d.shade.baseColour;
+    const vf8 base[4] = {splat(f.r) * texel[0], splat(f.g) * texel[1], splat(f.b) * texel[2], splat(f.a) * texel[3]};
+    lightSurface8(d.shade, base, out.position, out.normal, out.rgba);
+  } else if (c.flatColour) {
+    for (int i = 0; i < 4; ++i) out.rgba[i] = splat(t.colour[0][i]) * texel[i];
+  } else {
+    for (int i = 0; i < 4; ++i)
+      out.rgba[i] = (b[0] * splat(t.colour[0][i]) + b[1] * splat(t.colour[1][i]) + b[2] * splat(t.colour[2][i])) *
+                    texel[i];
+  }
+}
+
+// sRGB8 to linear, exact table.
+struct DecodeTable {
+  float v[256];
+  DecodeTable() {
+    for (int i = 0; i < 256; ++i) {
+      const double s = i / 255.0;
+      v[i] = float(s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
+    }
+  }
+};
+const DecodeTable DECODE;
+
+uint32_t blendOver(uint32_t dst, const vf8 rgba[4], int j) noexcept {
+  const float a = rgba[3][j] < 0.0f ? 0.0f : (rgba[3][j] > 1.0f ? 1.0f : rgba[3][j]);
+  const float dr = DECODE.v[dst & 0xFF], dg = DECODE.v[(dst >> 8) & 0xFF], db = DECODE.v[(dst >> 16) & 0xFF];
+  const float da = float(dst >> 24) / 255.0f;
+  return packSrgba8(Vec4f(rgba[0][j] * a + dr * (1.0f - a), rgba[1][j] * a + dg * (1.0f - a),
+                          rgba[2][j] * a + db * (1.0f - a), a + da * (1.0f - a)));
+}
+
+// The body, specialized per sample count so its per-sample arrays live in registers.
+template <int S>
+void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& tile, const PixelRect& r) noexcept {
+  const ViewConstants& view = *tile.view;
+  TileBuffers& buf = *tile.buffers;
+
+  TriangleInTile c;
+  c.t = &t;
+  c.d = &d;
+  c.view = &view;
+  c.samples = view.samples;
+  c.coverage = view.mode == ShadingMode::CoverageCount;
+  c.blend = d.alphaMode == AlphaMode::Blend;
+  c.mask = d.alphaMode == AlphaMode::Mask;
+  c.textured = d.shade.texture != nullptr;
+  // Unlit materials need no special case: lightSurface8 and lightTriangle return the base colour.
+  c.phong = d.shading == ShadingModel::Phong;
+  c.flatColour = d.shading == ShadingModel::Flat;
+  int64_t reachTerm[3];
+  for (int k = 0; k < 3; ++k) {
+    for (int s = 0; s < S; ++s)
+      c.sampleOffset[k][s] = t.edgeSubA[k] * view.sampleSubX[s] + t.edgeSubB[k] * view.sampleSubY[s];
+    reachTerm[k] = (absI(t.edgeSubA[k]) + absI(t.edgeSubB[k])) * int64_t(view.sampleReach);
+    c.qDx[k] = float(t.q[k][1]);
+  }
+  c.depthDx = float(t.depth[1]);
+  for (int s = 0; s < S; ++s)
+    c.depthOffset[s] = float(t.depth[1] * view.sampleX[s] + t.depth[2] * view.sampleY[s]);
+  if (c.textured) {
+    c.nuDx = c.nuDy = c.nvDx = c.nvDy = c.dDx = c.dDy = 0.0f;
+    for (int k = 0; k < 3; ++k) {
+      const float u = t.varyings[k][VARYING_UV], v = t.varyings[k][VARYING_UV + 1];
+      c.nuDx += float(t.q[k][1]) * u;
+      c.nuDy += float(t.q[k][2]) * u;
+      c.nvDx += float(t.q[k][1]) * v;
+      c.nvDy += float(t.q[k][2]) * v;
+      c.dDx += float(t.q[k][1]);
+      c.dDy += float(t.q[k][2]);
+    }
+  }
+
+  const vf8 laneF = simd::laneIndex();
+  const vi8 laneI = simd::laneIndexi();
+  const float zMin = t.depthMin, zMax = t.depthMax;
   const int blockX0 = r.x0 - r.x0 % BLOCK_SIZE;
   const int blockY0 = r.y0 - r.y0 % BLOCK_SIZE;
-  const EdgeFunction& e0 = t.edges[0];
-  const EdgeFunction& e1 = t.edges[1];
-  const EdgeFunction& e2 = t.edges[2];
   for (int by = blockY0; by < r.y1; by += BLOCK_SIZE) {
     const int y0 = by > r.y0 ? by : r.y0;
     const int y1 = by + BLOCK_SIZE < r.y1 ? by + BLOCK_SIZE : r.y1;
     for (int bx = blockX0; bx < r.x1; bx += BLOCK_SIZE) {
       const int x0 = bx > r.x0 ? bx : r.x0;
       const int x1 = bx + BLOCK_SIZE < r.x1 ? bx + BLOCK_SIZE : r.x1;
-      const int64_t spanX = x1 - 1 - x0, spanY = y1 - 1 - y0;
-      const int64_t v[3] = {edgeAt(e0, t, x0, y0), edgeAt(e1, t, x0, y0), edgeAt(e2, t, x0, y0)};
-      bool reject = false, accept = true;
+      // Edge values at the centre of pixel (bx, y0); the block's lanes are bx .. bx+7.
+      int64_t e[3];
+      bool reject = false, accept = true, fits = true;
       for (int k = 0; k < 3; ++k) {
-        const int64_t dx = t.edges[k].stepX * spanX, dy = t.edges[k].stepY * spanY;
-        const int64_t lo = v[k] + (dx < 0 ? dx : 0) + (dy < 0 ? dy : 0);
-        const int64_t hi = v[k] + (dx > 0 ? dx : 0) + (dy > 0 ? dy : 0);
+        e[k] = t.edgeC[k] + int64_t(bx - t.originX) * t.edgeA[k] + int64_t(y0 - t.originY) * t.edgeB[k];
+        const int64_t ax = t.edgeA[k] * int64_t(x0 - bx), bxEnd = t.edgeA[k] * int64_t(x1 - 1 - bx);
+        const int64_t dy = t.edgeB[k] * int64_t(y1 - 1 - y0);
+        const int64_t lo = e[k] + (ax < bxEnd ? ax : bxEnd) + (dy < 0 ? dy : 0) - reachTerm[k];
+        const int64_t hi = e[k] + (ax > bxEnd ? ax : bxEnd) + (dy > 0 ? dy : 0) + reachTerm[k];
         reject |= hi < 0;
         accept &= lo >= 0;
+        fits &= absI(e[k]) + 8 * (absI(t.edgeA[k]) + absI(t.edgeB[k])) + reachTerm[k] < (int64_t(1) << 30);
       }
       if (reject) continue;
-      if (accept) {
-        for (int y = y0; y < y1; ++y)
-          for (int x = x0; x < x1; ++x) fragment(x, y);
+      const int block = ((by - tile.rect.y0) / BLOCK_SIZE) * (TILE_SIZE / BLOCK_SIZE) + (bx - tile.rect.x0) / BLOCK_SIZE;
+      if (!c.coverage && zMax <= buf.blockMin[block]) {
+        ++tile.blocksOccluded;
         continue;
       }
-      int64_t row0 = v[0], row1 = v[1], row2 = v[2];
+      const vi8 valid = (laneI >= splati(x0 - bx)) & (laneI < splati(x1 - bx));
+      const bool fullBlock = accept && x0 == bx && x1 == bx + BLOCK_SIZE && y0 == by && y1 == by + BLOCK_SIZE;
+      bool allPassed = fullBlock && !c.blend && !c.mask;
+
       for (int y = y0; y < y1; ++y) {
-        int64_t a = row0, b = row1, c = row2;
-        for (int x = x0; x < x1; ++x) {
-          if ((a | b | c) >= 0) fragment(x, y);
-          a += e0.stepX;
-          b += e1.stepX;
-          c += e2.stepX;
+        const size_t li = size_t(y - tile.rect.y0) * TILE_SIZE + size_t(bx - tile.rect.x0);
+        vi8 cov[S];
+        uint32_t anyCovered = 0;
+        for (int s = 0; s < S; ++s) {
+          cov[s] = accept ? valid : (fits ? coverage32(c, e, s, valid) : coverage64(c, e, s, valid));
+          anyCovered |= simd::bits(cov[s]);
         }
-        row0 += e0.stepY;
-        row1 += e1.stepY;
-        row2 += e2.stepY;
+        for (int k = 0; k < 3; ++k) e[k] += t.edgeB[k];
+        if (!anyCovered) {
+          allPassed = false;
+          continue;
+        }
+        if (c.coverage) {
+          for (int s = 0; s < S; ++s) {
+            uint32_t* p = buf.count.data() + size_t(s) * TILE_PIXELS + li;
+            simd::storeu(p, simd::loadu(p) + (vu8)(cov[s] & 1));
+            tile.fragments += uint64_t(std::popcount(simd::bits(cov[s])));
+          }
+          continue;
+        }
+        const float zRow = float(t.depth[0] + t.depth[1] * double(bx - t.originX) + t.depth[2] * double(y - t.originY));
+        const vf8 zCentre = splat(zRow) + laneF * splat(c.depthDx);
+        vi8 pass[S];
+        vf8 z[S];
+        uint32_t anyPass = 0;
+        for (int s = 0; s < S; ++s) {
+          z[s] = simd::vmin(simd::vmax(zCentre + splat(c.depthOffset[s]), splat(zMin)), splat(zMax));
+          const vf8 stored = simd::load(buf.depth.data() + size_t(s) * TILE_PIXELS + li);
+          pass[s] = cov[s] & (z[s] > stored);
+          const uint32_t b = simd::bits(pass[s]);
+          anyPass |= b;
+          if (b != 0xFFu) allPassed = false;
+        }
+        if (!anyPass) continue;
+        Shaded sh;
+        shadeRow(c, bx, y, anyPass, sh);
+        if (c.mask) {
+          const vi8 keep = sh.rgba[3] >= splat(d.alphaCutoff);
+          anyPass &= simd::bits(keep);
+          for (int s = 0; s < S; ++s) pass[s] &= keep;
+          if (!anyPass) continue;
+        }
+        tile.fragments += uint64_t(std::popcount(anyPass));
+        if (c.blend) {
+          for (int s = 0; s < S; ++s) {
+            uint32_t* p = buf.colour.data() + size_t(s) * TILE_PIXELS + li;
+            for (uint32_t m = simd::bits(pass[s]); m; m &= m - 1) {
+              const int j = std::countr_zero(m);
+              p[j] = blendOver(p[j], sh.rgba, j);
+            }
+          }
+          continue;
+        }
+        vu8 packed = vu8{0, 0, 0, 0, 0, 0, 0, 0};
+        for (uint32_t m = anyPass; m; m &= m - 1) {
+          const int j = std::countr_zero(m);
+          packed[j] = packLane(sh.rgba, j);
+        }
+        for (int s = 0; s < S; ++s) {
+          if (!simd::bits(pass[s])) continue;
+          uint32_t* p = buf.colour.data() + size_t(s) * TILE_PIXELS + li;
+          simd::storeu(p, simd::selectu(pass[s], packed, simd::loadu(p)));
+          float* q = buf.depth.data() + size_t(s) * TILE_PIXELS + li;
+          simd::store(q, simd::select(pass[s], z[s], simd::load(q)));
+        }
+        const uint32_t pass0 = simd::bits(pass[0]);
+        for (uint32_t m = pass0; m; m &= m - 1) {
+          const int j = std::countr_zero(m);
+          buf.id[li + size_t(j)] = t.primitiveId;
+          if (tile.surface) {
+            SurfaceSample& out = tile.surface[size_t(y) * size_t(view.width) + size_t(bx + j)];
+            out.eyePosition = Vec3f(sh.position[0][j], sh.position[1][j], sh.position[2][j]);
+            out.eyeNormal = Vec3f(sh.normal[0][j], sh.normal[1][j], sh.normal[2][j]);
+            out.uv = Vec2f(sh.uv[0][j], sh.uv[1][j]);
+          }
+        }
       }
+      // Every sample of the block now holds a depth >= this triangle's nearest-far bound.
+      if (allPassed && zMin > buf.blockMin[block]) buf.blockMin[block] = zMin;
     }
   }
 }
 
 }  // namespace
 
-uint64_t rasterizeCoverage(const SetupTriangle& t, const PixelRect& rect,
-                           const FragmentBuffers& buffers) noexcept {
-  uint64_t covered = 0;
-  uint32_t* count = buffers.count;
-  const size_t width = size_t(buffers.width);
-  traverse(t, rect, [&](int x, int y) {
-    count[size_t(y) * width + size_t(x)] += 1;
-    ++covered;
-  });
-  return covered;
-}
-
-uint64_t rasterizeLit(const SetupTriangle& t, const PixelRect& rect, const FragmentBuffers& buffers,
-                      const ShadeContext& shade) noexcept {
-  uint64_t shaded = 0;
-  const size_t width = size_t(buffers.width);
-  float* depthBuffer = buffers.depth;
-  const float flip = t.backFacing ? -1.0f : 1.0f;
-  traverse(t, rect, [&](int x, int y) {
-    const size_t index = size_t(y) * width + size_t(x);
-    float depth = float(planeAt(t.depth, t, x, y));
-    depth = depth < t.depthMin ? t.depthMin : (depth > t.depthMax ? t.depthMax : depth);
-    if (!(depth > depthBuffer[index])) return;
-
-    // Perspective-correct barycentrics b_i = q_i / sum(q); q_i >= 0 inside the true triangle
-    // (clamped at centres a snapped edge took in from just outside it).
-    double q0 = planeAt(t.q[0], t, x, y), q1 = planeAt(t.q[1], t, x, y), q2 = planeAt(t.q[2], t, x, y);
-    q0 = q0 > 0.0 ? q0 : 0.0;
-    q1 = q1 > 0.0 ? q1 : 0.0;
-    q2 = q2 > 0.0 ? q2 : 0.0;
-    double sum = q0 + q1 + q2;
-    if (!(sum > 0.0)) {
-      q0 = q1 = q2 = 1.0;
-      sum = 3.0;
-    }
-    const double w = 1.0 / sum;
-    const double b0 = q0 * w, b1 = q1 * w, b2 = q2 * w;
-    float varying[VARYING_COUNT];
-    for (int m = 0; m < VARYING_COUNT; ++m)
-      varying[m] = float(b0 * t.varyings[0][m] + b1 * t.varyings[1][m] + b2 * t.varyings[2][m]);
-    const Vec3f position(varying[VARYING_EYE_POSITION], varying[VARYING_EYE_POSITION + 1],
-                         varying[VARYING_EYE_POSITION + 2]);
-    Vec3f normal(varying[VARYING_EYE_NORMAL], varying[VARYING_EYE_NORMAL + 1],
-                 varying[VARYING_EYE_NORMAL + 2]);
-    const float normalLength = glm::length(normal);
-    if (normalLength > 0.0f && std::isfinite(normalLength)) {
-      normal *= flip / normalLength;
-    } else {
-      const float pLength = glm::length(position);
-      normal = pLength > 0.0f ? -position / pLength : Vec3f(0.0f, 0.0f, 1.0f);
-    }
-    const Vec2f uv(varying[VARYING_UV], varying[VARYING_UV + 1]);
-
-    depthBuffer[index] = depth;
-    buffers.colour[index] = packSrgba8(shadeFragment(shade, position, normal, uv));
-    buffers.id[index] = t.primitiveId;
-    if (buffers.surface) buffers.surface[index] = SurfaceSample{position, normal, uv};
-    ++shaded;
-  });
-  return shaded;
+void rasterizeInTile(const TriangleRecord& t, const DrawState& d, TileContext& tile) noexcept {
+  const PixelRect r = intersect(tile.rect, t.bounds);
+  if (r.empty()) return;
+  switch (tile.view->samples) {
+    case 1: rasterizeSamples<1>(t, d, tile, r); break;
+    case 4: rasterizeSamples<4>(t, d, tile, r); break;
+    default: rasterizeSamples<16>(t, d, tile, r); break;
+  }
 }
 
 }  // namespace cavern::raster

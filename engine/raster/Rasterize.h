@@ -1,29 +1,39 @@
-// Scan conversion: block traversal of set-up triangles, depth test, per-fragment writes.
+// Scan conversion inside one tile: block traversal, per-sample coverage, hierarchical and per-
+// sample depth tests, shading of eight pixels at a time, alpha test and blending.
 #pragma once
+
+#include <vector>
 
 #include "PipelineTypes.h"
 #include "Setup.h"
-#include "Shade.h"
 
 namespace cavern::raster {
 
-// Row-major viewport buffers (row 0 = top) the fragments go to; unused ones may be null.
-struct FragmentBuffers {
-  int width = 0;
-  uint32_t* colour = nullptr;
-  float* depth = nullptr;
-  uint32_t* id = nullptr;
-  uint32_t* count = nullptr;
-  SurfaceSample* surface = nullptr;  // written only when non-null
+// One worker's tile-local buffers (a tile at a time). Sample s of local pixel i (row-major,
+// TILE_SIZE wide) is at [s * TILE_PIXELS + i].
+struct TileBuffers {
+  std::vector<float> depth;      // MAX_SAMPLES * TILE_PIXELS, reversed-Z, 0 = empty
+  std::vector<uint32_t> colour;  // MAX_SAMPLES * TILE_PIXELS, sRGB-encoded RGBA8
+  std::vector<uint32_t> id;      // TILE_PIXELS (sample 0)
+  std::vector<uint32_t> count;   // MAX_SAMPLES * TILE_PIXELS (CoverageCount mode)
+  // Per 8x8 block: a lower bound of every depth stored in the block (all samples). A triangle
+  // whose nearest depth is not above it cannot pass the GREATER test anywhere in the block.
+  float blockMin[TILE_BLOCKS] = {};
+
+  TileBuffers();
 };
 
-// Adds 1 to count[] at every covered pixel centre in rect (no depth test). Returns the number.
-uint64_t rasterizeCoverage(const SetupTriangle& triangle, const PixelRect& rect,
-                           const FragmentBuffers& buffers) noexcept;
+// What a tile's rasterization writes besides the tile buffers, and what it counts.
+struct TileContext {
+  PixelRect rect;                  // the tile, in viewport pixels
+  const ViewConstants* view = nullptr;
+  TileBuffers* buffers = nullptr;
+  SurfaceSample* surface = nullptr;  // target surface buffer (viewport-sized) or null
+  uint64_t fragments = 0;
+  uint64_t blocksOccluded = 0;
+};
 
-// Depth-tests (GREATER, reversed-Z) every covered pixel centre in rect; shades and writes colour,
-// depth, id (and surface) where it passes. Returns the number of fragments shaded.
-uint64_t rasterizeLit(const SetupTriangle& triangle, const PixelRect& rect,
-                      const FragmentBuffers& buffers, const ShadeContext& shade) noexcept;
+// Rasterizes the part of t inside the tile.
+void rasterizeInTile(const TriangleRecord& t, const DrawState& draw, TileContext& tile) noexcept;
 
 }  // namespace cavern::raster

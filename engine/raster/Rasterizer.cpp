@@ -1,52 +1,35 @@
-// Orchestration of the rasterizer's stages for one view: validate, cull, transform, clip, set up,
-// scan-convert, shade.
+// Orchestration of the rasterizer's stages over a batch of views: prepare (validate, cull,
+// order), transform, set-up + binning, tiles (rasterize, shade, resolve), on a worker pool.
 #include "cavern/raster/Rasterizer.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 #include "Clip.h"
 #include "Cull.h"
 #include "PipelineTypes.h"
 #include "Rasterize.h"
+#include "Resolve.h"
 #include "Setup.h"
 #include "Shade.h"
 #include "Srgb.h"
 #include "Transform.h"
+#include "cavern/raster/SamplePattern.h"
 
 namespace cavern::raster {
 
 namespace {
 
-ViewConstants makeViewConstants(const View& view) noexcept {
-  ViewConstants c;
-  c.clipFromEye = view.clipFromEye;
-  c.width = view.width;
-  c.height = view.height;
-  // |px - W/2| = |x/w| W/2 <= GUARD_BAND_PX.
-  c.guardX = 2.0 * GUARD_BAND_PX / view.width;
-  c.guardY = 2.0 * GUARD_BAND_PX / view.height;
-  c.eyePlanes = frustumPlanesInEye(Mat4d(view.clipFromEye));
-  c.mode = view.mode;
-  c.writeSurface = view.writeSurface && view.mode == ShadingMode::Lit;
-  return c;
-}
+using Clock = std::chrono::steady_clock;
 
-void clearTarget(const View& view, const ViewConstants& c, Target& target) {
-  target.resize(c.width, c.height);
-  const size_t n = size_t(c.width) * size_t(c.height);
-  std::fill(target.colour.begin(), target.colour.end(), packSrgba8(view.clearColour));
-  std::fill(target.depth.begin(), target.depth.end(), 0.0f);
-  std::fill(target.id.begin(), target.id.end(), NO_PRIMITIVE);
-  if (c.mode == ShadingMode::CoverageCount)
-    target.count.assign(n, 0u);
-  else
-    target.count.clear();
-  if (c.writeSurface)
-    target.surface.assign(n, SurfaceSample{});
-  else
-    target.surface.clear();
+uint64_t nsSince(Clock::time_point t0) noexcept {
+  return uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count());
 }
 
 bool finiteMatrix(const Mat3f& m) noexcept {
@@ -64,11 +47,23 @@ bool drawHeaderValid(const DrawItem& d) noexcept {
          (d.normals == nullptr || finiteMatrix(d.eyeNormalFromModel));
 }
 
-bool indicesValid(const DrawItem& d) noexcept {
-  const size_t n = 3 * size_t(d.triangleCount);
-  uint32_t largest = 0;
-  for (size_t i = 0; i < n; ++i) largest = std::max(largest, d.indices[i]);
-  return largest < d.vertexCount;
+void addStats(Stats& to, const Stats& s) noexcept {
+  to.drawsIn += s.drawsIn;
+  to.drawsCulled += s.drawsCulled;
+  to.drawsInvalid += s.drawsInvalid;
+  to.trianglesIn += s.trianglesIn;
+  to.trianglesBackfacing += s.trianglesBackfacing;
+  to.trianglesOutside += s.trianglesOutside;
+  to.trianglesClipped += s.trianglesClipped;
+  to.trianglesDegenerate += s.trianglesDegenerate;
+  to.trianglesRasterized += s.trianglesRasterized;
+  to.fragmentsShaded += s.fragmentsShaded;
+  to.tilesCovered += s.tilesCovered;
+  to.tilesEmpty += s.tilesEmpty;
+  to.blocksOccluded += s.blocksOccluded;
+  to.nsFrontEnd += s.nsFrontEnd;
+  to.nsRaster += s.nsRaster;
+  to.nsResolve += s.nsResolve;
 }
 
 ClipVertex toClipVertex(const TransformedVertex& v) noexcept {
@@ -88,18 +83,249 @@ ClipVertex toClipVertex(const TransformedVertex& v) noexcept {
   return c;
 }
 
-// Renders the triangles of one valid, unculled draw whose vertices are transformed.
-class DrawContext {
-public:
-  DrawContext(const ViewConstants& view, const DrawItem& draw, const TransformedVertex* vertices,
-              const FragmentBuffers& buffers, const ShadeContext& shade, Stats& stats) noexcept
-      : mView(view), mDraw(draw), mVertices(vertices), mBuffers(buffers), mShade(shade),
-        mStats(stats), mViewport{0, 0, view.width, view.height},
-        mCoverage(view.mode == ShadingMode::CoverageCount),
-        mSingleSided(!mCoverage && !draw.material.doubleSided),
-        mFrontSign(frontScreenSign(draw.mirrored)) {}
+// Varyings of an unclipped vertex, as set-up reads them.
+void packVaryings(const TransformedVertex& v, float* out) noexcept {
+  out[VARYING_EYE_POSITION + 0] = v.eyePosition.x;
+  out[VARYING_EYE_POSITION + 1] = v.eyePosition.y;
+  out[VARYING_EYE_POSITION + 2] = v.eyePosition.z;
+  out[VARYING_EYE_NORMAL + 0] = v.eyeNormal.x;
+  out[VARYING_EYE_NORMAL + 1] = v.eyeNormal.y;
+  out[VARYING_EYE_NORMAL + 2] = v.eyeNormal.z;
+  out[VARYING_UV + 0] = v.uv.x;
+  out[VARYING_UV + 1] = v.uv.y;
+}
 
-  void triangle(uint32_t index) noexcept {
+// Phases of one view's work; each phase is a list of independent jobs.
+enum Phase : uint32_t { PREPARE = 0, TRANSFORM, SETUP, TILES, DONE };
+
+struct TransformJob {
+  uint32_t draw;                    // index into ViewWork::order
+  uint32_t firstVertex, vertexCount;
+  size_t firstIndex, indexCount;
+};
+
+// Triangles [first, first + count) of ordered draw `draw`.
+struct Segment {
+  uint32_t draw, first, count;
+};
+
+// One set-up + binning job: its triangles' records, binned by tile (counting sort).
+struct Chunk {
+  std::vector<Segment> segments;
+  std::vector<TriangleRecord> records;
+  std::vector<uint32_t> pairTile, pairRecord;  // (tile, record) before sorting
+  std::vector<uint32_t> tileStart;             // tileCount + 1 offsets into tileRecords
+  std::vector<uint32_t> tileRecords;
+  Stats stats;
+};
+
+}  // namespace
+
+// All the state of one view of a batch; kept between renders so buffers keep their capacity.
+struct ViewWork {
+  ViewJob job;
+  ViewConstants constants;
+  uint32_t clearColour = 0;
+  bool clearOnly = false;
+  std::vector<uint32_t> order;        // indices into job.draws: drawn, opaque first, blended back to front
+  std::vector<DrawState> states;      // per ordered draw
+  std::vector<size_t> vertexOffset;   // per ordered draw, into vertices
+  std::vector<uint8_t> invalid;       // per ordered draw, set by transform jobs
+  std::vector<TransformedVertex> vertices;
+  std::vector<TransformJob> transformJobs;
+  std::vector<Chunk> chunks;
+  uint32_t chunkCount = 0;
+  int tilesX = 0, tilesY = 0;
+  Stats prepared;  // counts of the prepare phase
+
+  std::atomic<uint64_t> state{0};  // phase << 32 | next job
+  std::atomic<uint32_t> remaining{0};
+  uint32_t jobCount[DONE] = {};
+  std::atomic<uint64_t> fragments{0}, blocksOccluded{0}, tilesCovered{0}, tilesEmpty{0};
+  std::atomic<uint64_t> nsFrontEnd{0}, nsRaster{0}, nsResolve{0};
+
+  void prepare();
+  void transform(uint32_t job) noexcept;
+  void setup(uint32_t chunk) noexcept;
+  void tile(uint32_t tile) noexcept;
+  void finish() noexcept;
+};
+
+namespace {
+
+ViewConstants makeViewConstants(const View& view) noexcept {
+  ViewConstants c;
+  c.clipFromEye = view.clipFromEye;
+  c.width = view.width;
+  c.height = view.height;
+  // |px - W/2| = |x/w| W/2 <= GUARD_BAND_PX.
+  c.guardX = 2.0 * GUARD_BAND_PX / view.width;
+  c.guardY = 2.0 * GUARD_BAND_PX / view.height;
+  c.eyePlanes = frustumPlanesInEye(Mat4d(view.clipFromEye));
+  c.mode = view.mode;
+  c.writeSurface = view.writeSurface && view.mode == ShadingMode::Lit;
+  const std::span<const Vec2f> pattern = samplePattern(view.samples);
+  c.samples = pattern.empty() ? 1 : int(pattern.size());
+  c.sampleReach = 0;
+  for (size_t s = 0; s < pattern.size(); ++s) {
+    c.sampleX[s] = pattern[s].x;
+    c.sampleY[s] = pattern[s].y;
+    c.sampleSubX[s] = int32_t(std::lround(pattern[s].x * SUBPIXEL_ONE));
+    c.sampleSubY[s] = int32_t(std::lround(pattern[s].y * SUBPIXEL_ONE));
+    c.sampleReach = std::max({c.sampleReach, std::abs(c.sampleSubX[s]), std::abs(c.sampleSubY[s])});
+  }
+  return c;
+}
+
+bool viewportValid(const View& v) noexcept {
+  return v.width >= 1 && v.width <= MAX_VIEWPORT_PX && v.height >= 1 && v.height <= MAX_VIEWPORT_PX;
+}
+
+}  // namespace
+
+void ViewWork::prepare() {
+  const View& view = *job.view;
+  Target& target = *job.target;
+  prepared = Stats{};
+  prepared.drawsIn = job.draws.size();
+  order.clear();
+  transformJobs.clear();
+  chunkCount = 0;
+  clearOnly = false;
+  if (!viewportValid(view)) {
+    target.resize(0, 0);
+    target.count.clear();
+    target.surface.clear();
+    prepared.drawsInvalid = job.draws.size();
+    clearOnly = true;
+    tilesX = tilesY = 0;
+    return;
+  }
+  constants = makeViewConstants(view);
+  clearColour = packSrgba8(view.clearColour);
+  const size_t n = size_t(view.width) * size_t(view.height);
+  target.resize(view.width, view.height);
+  if (!view.writeDepth) target.depth.clear();
+  if (!view.writeIds) target.id.clear();
+  if (view.mode == ShadingMode::CoverageCount)
+    target.count.resize(n * size_t(constants.samples));
+  else
+    target.count.clear();
+  if (constants.writeSurface)
+    target.surface.assign(n, SurfaceSample{});
+  else
+    target.surface.clear();
+  tilesX = (view.width + TILE_SIZE - 1) / TILE_SIZE;
+  tilesY = (view.height + TILE_SIZE - 1) / TILE_SIZE;
+  if (!isFinite(view.clipFromEye) || samplePattern(view.samples).empty()) {
+    prepared.drawsInvalid = job.draws.size();
+    clearOnly = true;
+    return;
+  }
+
+  // Draws to render: valid headers, not culled; blended ones after the rest, back to front.
+  std::vector<std::pair<double, uint32_t>> blended;
+  for (uint32_t i = 0; i < job.draws.size(); ++i) {
+    const DrawItem& d = job.draws[i];
+    if (d.triangleCount == 0) continue;
+    if (!drawHeaderValid(d)) {
+      ++prepared.drawsInvalid;
+      continue;
+    }
+    if (sphereOutsideFrustum(d, constants.eyePlanes)) {
+      ++prepared.drawsCulled;
+      continue;
+    }
+    if (d.material.alphaMode == AlphaMode::Blend && view.mode == ShadingMode::Lit) {
+      const Vec3d centre = transformPoint(Mat4d(d.eyeFromModel), Vec3d(d.boundsCentre));
+      blended.emplace_back(-glm::length(centre), i);  // farthest first
+    } else {
+      order.push_back(i);
+    }
+  }
+  std::stable_sort(blended.begin(), blended.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& b : blended) order.push_back(b.second);
+
+  states.resize(order.size());
+  vertexOffset.resize(order.size());
+  invalid.assign(order.size(), 0);
+  size_t vertexTotal = 0;
+  for (uint32_t k = 0; k < order.size(); ++k) {
+    const DrawItem& d = job.draws[order[k]];
+    DrawState& s = states[k];
+    s.shade = makeShadeContext(view.lights, d.material, d.uvs != nullptr);
+    s.shading = view.shadingOverride ? *view.shadingOverride : d.material.shading;
+    s.alphaMode = view.mode == ShadingMode::Lit ? d.material.alphaMode : AlphaMode::Opaque;
+    s.alphaCutoff = d.material.alphaCutoff;
+    s.filter = view.filterOverride ? *view.filterOverride
+                                   : (s.shade.texture ? s.shade.texture->filter : TextureFilter::Trilinear);
+    s.flatNormals = d.normals == nullptr;
+    s.mirrored = d.mirrored;
+    vertexOffset[k] = vertexTotal;
+    vertexTotal += d.vertexCount;
+    // Transform jobs: vertices and the index check split alike.
+    const uint32_t pieces = std::max<uint32_t>(1, (d.vertexCount + TRANSFORM_JOB_VERTICES - 1) / TRANSFORM_JOB_VERTICES);
+    const size_t indexCount = 3 * size_t(d.triangleCount);
+    for (uint32_t p = 0; p < pieces; ++p) {
+      TransformJob j;
+      j.draw = k;
+      j.firstVertex = uint32_t(uint64_t(d.vertexCount) * p / pieces);
+      j.vertexCount = uint32_t(uint64_t(d.vertexCount) * (p + 1) / pieces) - j.firstVertex;
+      j.firstIndex = indexCount * p / pieces;
+      j.indexCount = indexCount * (p + 1) / pieces - j.firstIndex;
+      transformJobs.push_back(j);
+    }
+  }
+  if (vertices.size() < vertexTotal) vertices.resize(vertexTotal);
+
+  // Set-up chunks of about CHUNK_TRIANGLES triangles, in draw order.
+  auto newChunk = [&]() -> Chunk& {
+    if (chunks.size() <= chunkCount) chunks.emplace_back();
+    Chunk& c = chunks[chunkCount++];
+    c.segments.clear();
+    return c;
+  };
+  uint32_t inChunk = CHUNK_TRIANGLES;
+  for (uint32_t k = 0; k < order.size(); ++k) {
+    const uint32_t triangles = job.draws[order[k]].triangleCount;
+    for (uint32_t first = 0; first < triangles;) {
+      if (inChunk >= CHUNK_TRIANGLES) {
+        newChunk();
+        inChunk = 0;
+      }
+      const uint32_t take = std::min(triangles - first, CHUNK_TRIANGLES - inChunk);
+      chunks[chunkCount - 1].segments.push_back(Segment{k, first, take});
+      first += take;
+      inChunk += take;
+    }
+  }
+}
+
+void ViewWork::transform(uint32_t index) noexcept {
+  const TransformJob& j = transformJobs[index];
+  const DrawItem& d = job.draws[order[j.draw]];
+  bool ok = true;
+  uint32_t largest = 0;
+  for (size_t i = j.firstIndex; i < j.firstIndex + j.indexCount; ++i) largest = std::max(largest, d.indices[i]);
+  ok &= j.indexCount == 0 || largest < d.vertexCount;
+  ok &= transformVertices(d, constants, j.firstVertex, j.vertexCount, vertices.data() + vertexOffset[j.draw]);
+  if (!ok) std::atomic_ref<uint8_t>(invalid[j.draw]).store(1, std::memory_order_relaxed);
+}
+
+namespace {
+
+// Sets up one triangle of a draw into records (several for a clipped polygon).
+class TriangleSetup {
+public:
+  TriangleSetup(const ViewConstants& view, const DrawItem& draw, const DrawState& state, uint32_t drawIndex,
+                const TransformedVertex* vertices, std::vector<TriangleRecord>& records, Stats& stats) noexcept
+      : mView(view), mDraw(draw), mState(state), mDrawIndex(drawIndex), mVertices(vertices), mRecords(records),
+        mStats(stats), mCoverage(view.mode == ShadingMode::CoverageCount),
+        mSingleSided(!mCoverage && !draw.material.doubleSided), mFrontSign(frontScreenSign(draw.mirrored)),
+        mPerTriangleLight(!mCoverage && state.shading != ShadingModel::Phong) {}
+
+  void triangle(uint32_t index) {
     const uint32_t* idx = mDraw.indices + 3 * size_t(index);
     const TransformedVertex& a = mVertices[idx[0]];
     const TransformedVertex& b = mVertices[idx[1]];
@@ -108,30 +334,29 @@ public:
       ++mStats.trianglesOutside;
       return;
     }
-    ClipVertex poly[CLIP_CAPACITY];
-    poly[0] = toClipVertex(a);
-    poly[1] = toClipVertex(b);
-    poly[2] = toClipVertex(c);
-    if (!mDraw.normals) flatNormal(a, b, c, poly);
     const uint32_t primitiveId = mDraw.firstPrimitiveId + index;
     const uint32_t clipPlanes = (a.outcode | b.outcode | c.outcode) & OUT_CLIP_MASK;
-
     if (!clipPlanes) {
+      float va[3][VARYING_COUNT];
+      const TransformedVertex* in[3] = {&a, &b, &c};
+      SetupVertex sv[3];
+      for (int i = 0; i < 3; ++i) {
+        packVaryings(*in[i], va[i]);
+        sv[i] = SetupVertex{in[i]->sx, in[i]->sy, in[i]->px, in[i]->py, 1.0 / double(in[i]->clip.w),
+                            double(in[i]->clip.z) / double(in[i]->clip.w), va[i]};
+      }
+      if (mState.flatNormals) flatNormal(a, b, c, va);
       // Facing from the snapped area, like the coverage itself.
-      const SetupResult r = setupTriangle(poly[0], poly[1], poly[2], mSingleSided ? mFrontSign : 0,
-                                          mView, mSetup);
-      if (r == SetupResult::WrongFacing) {
-        ++mStats.trianglesBackfacing;
+      TriangleRecord& t = next();
+      int screenSign = 0;
+      const SetupResult r = setupTriangle(sv[0], sv[1], sv[2], mSingleSided ? mFrontSign : 0, mView, screenSign, t);
+      if (r != SetupResult::Ok) {
+        mRecords.pop_back();
+        if (r == SetupResult::WrongFacing) ++mStats.trianglesBackfacing;
+        if (r == SetupResult::Degenerate) ++mStats.trianglesDegenerate;
         return;
       }
-      if (r == SetupResult::Degenerate) {
-        ++mStats.trianglesDegenerate;
-        return;
-      }
-      if (r == SetupResult::NoSamples) return;
-      mSetup.primitiveId = primitiveId;
-      mSetup.backFacing = mSetup.screenSign != mFrontSign;
-      rasterize();
+      finishRecord(t, primitiveId, screenSign != mFrontSign);
       ++mStats.trianglesRasterized;
       return;
     }
@@ -150,21 +375,38 @@ public:
       ++mStats.trianglesBackfacing;
       return;
     }
+    ClipVertex poly[CLIP_CAPACITY];
+    poly[0] = toClipVertex(a);
+    poly[1] = toClipVertex(b);
+    poly[2] = toClipVertex(c);
+    if (mState.flatNormals) {
+      const Vec3f n = faceNormal(a, b, c);
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) poly[i].varyings[VARYING_EYE_NORMAL + k] = n[k];
+    }
     const int count = clipPolygon(poly, 3, clipPlanes, mView);
     if (count < 3) {
       ++mStats.trianglesOutside;
       return;
     }
+    float va[CLIP_CAPACITY][VARYING_COUNT];
+    SetupVertex sv[CLIP_CAPACITY];
+    for (int i = 0; i < count; ++i)
+      if (!setupVertexFromClip(poly[i], mView, va[i], sv[i])) {
+        ++mStats.trianglesDegenerate;
+        return;
+      }
     bool any = false, anyDegenerate = false;
     for (int i = 1; i + 1 < count; ++i) {
-      const SetupResult r = setupTriangle(poly[0], poly[i], poly[i + 1], screenSign, mView, mSetup);
+      TriangleRecord& t = next();
+      int found = 0;
+      const SetupResult r = setupTriangle(sv[0], sv[i], sv[i + 1], screenSign, mView, found, t);
       if (r != SetupResult::Ok) {
+        mRecords.pop_back();
         anyDegenerate |= r != SetupResult::NoSamples;
         continue;
       }
-      mSetup.primitiveId = primitiveId;
-      mSetup.backFacing = screenSign != mFrontSign;
-      rasterize();
+      finishRecord(t, primitiveId, screenSign != mFrontSign);
       any = true;
     }
     if (any)
@@ -174,128 +416,324 @@ public:
   }
 
 private:
-  // A draw without normals shades each triangle with its geometric normal (front side).
-  void flatNormal(const TransformedVertex& a, const TransformedVertex& b, const TransformedVertex& c,
-                  ClipVertex* poly) const noexcept {
-    Vec3d n = glm::cross(Vec3d(b.eyePosition) - Vec3d(a.eyePosition),
-                         Vec3d(c.eyePosition) - Vec3d(a.eyePosition));
-    if (mDraw.mirrored) n = -n;
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) poly[i].varyings[VARYING_EYE_NORMAL + k] = n[k];
+  TriangleRecord& next() {
+    mRecords.emplace_back();
+    return mRecords.back();
   }
 
-  void rasterize() noexcept {
-    if (mCoverage)
-      mStats.fragmentsShaded += rasterizeCoverage(mSetup, mViewport, mBuffers);
-    else
-      mStats.fragmentsShaded += rasterizeLit(mSetup, mViewport, mBuffers, mShade);
+  void finishRecord(TriangleRecord& t, uint32_t primitiveId, bool backFacing) noexcept {
+    t.primitiveId = primitiveId;
+    t.draw = mDrawIndex;
+    t.backFacing = backFacing;
+    if (mPerTriangleLight) lightTriangle(mState, t);
+  }
+
+  Vec3f faceNormal(const TransformedVertex& a, const TransformedVertex& b, const TransformedVertex& c) const noexcept {
+    Vec3d n = glm::cross(Vec3d(b.eyePosition) - Vec3d(a.eyePosition), Vec3d(c.eyePosition) - Vec3d(a.eyePosition));
+    if (mDraw.mirrored) n = -n;
+    return Vec3f(n);
+  }
+
+  // A draw without normals shades each triangle with its geometric normal (front side).
+  void flatNormal(const TransformedVertex& a, const TransformedVertex& b, const TransformedVertex& c,
+                  float (*va)[VARYING_COUNT]) const noexcept {
+    const Vec3f n = faceNormal(a, b, c);
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) va[i][VARYING_EYE_NORMAL + k] = n[k];
   }
 
   const ViewConstants& mView;
   const DrawItem& mDraw;
+  const DrawState& mState;
+  uint32_t mDrawIndex;
   const TransformedVertex* mVertices;
-  const FragmentBuffers& mBuffers;
-  const ShadeContext& mShade;
+  std::vector<TriangleRecord>& mRecords;
   Stats& mStats;
-  PixelRect mViewport;
-  bool mCoverage;
-  bool mSingleSided;
+  bool mCoverage, mSingleSided;
   int mFrontSign;
-  SetupTriangle mSetup;
+  bool mPerTriangleLight;
 };
 
-void addStats(Stats& to, const Stats& s) noexcept {
-  to.drawsIn += s.drawsIn;
-  to.drawsCulled += s.drawsCulled;
-  to.drawsInvalid += s.drawsInvalid;
-  to.trianglesIn += s.trianglesIn;
-  to.trianglesBackfacing += s.trianglesBackfacing;
-  to.trianglesOutside += s.trianglesOutside;
-  to.trianglesClipped += s.trianglesClipped;
-  to.trianglesDegenerate += s.trianglesDegenerate;
-  to.trianglesRasterized += s.trianglesRasterized;
-  to.fragmentsShaded += s.fragmentsShaded;
-}
-
-void renderView(const View& view, std::span<const DrawItem> draws, Target& target, Stats& s) {
-  const bool viewportValid = view.width >= 1 && view.width <= MAX_VIEWPORT_PX && view.height >= 1 &&
-                             view.height <= MAX_VIEWPORT_PX;
-  if (!viewportValid) {
-    target.resize(0, 0);
-    target.count.clear();
-    target.surface.clear();
-    s.drawsInvalid = draws.size();
+// Tiles of a record's bounding box that one of its edges does not exclude entirely.
+template <class Emit>
+void binRecord(const TriangleRecord& t, const ViewConstants& view, int tilesX, Emit&& emit) {
+  const int tx0 = t.bounds.x0 / TILE_SIZE, tx1 = (t.bounds.x1 - 1) / TILE_SIZE;
+  const int ty0 = t.bounds.y0 / TILE_SIZE, ty1 = (t.bounds.y1 - 1) / TILE_SIZE;
+  if (tx0 == tx1 && ty0 == ty1) {
+    emit(uint32_t(ty0 * tilesX + tx0));
     return;
   }
-  const ViewConstants constants = makeViewConstants(view);
-  clearTarget(view, constants, target);
-  if (!isFinite(view.clipFromEye)) {
-    s.drawsInvalid = draws.size();
-    return;
-  }
-
-  FragmentBuffers buffers;
-  buffers.width = constants.width;
-  buffers.colour = target.colour.data();
-  buffers.depth = target.depth.data();
-  buffers.id = target.id.data();
-  buffers.count = target.count.empty() ? nullptr : target.count.data();
-  buffers.surface = target.surface.empty() ? nullptr : target.surface.data();
-
-  // Per-thread scratch for transformed vertices, reused across draws and renders.
-  thread_local std::vector<TransformedVertex> vertices;
-  for (const DrawItem& draw : draws) {
-    if (draw.triangleCount == 0) continue;
-    if (!drawHeaderValid(draw)) {
-      ++s.drawsInvalid;
-      continue;
+  for (int ty = ty0; ty <= ty1; ++ty)
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      const int x0 = std::max(tx * TILE_SIZE, t.bounds.x0), x1 = std::min((tx + 1) * TILE_SIZE, t.bounds.x1) - 1;
+      const int y0 = std::max(ty * TILE_SIZE, t.bounds.y0), y1 = std::min((ty + 1) * TILE_SIZE, t.bounds.y1) - 1;
+      bool outside = false;
+      for (int k = 0; k < 3 && !outside; ++k) {
+        const int64_t e = t.edgeC[k] + int64_t(x0 - t.originX) * t.edgeA[k] + int64_t(y0 - t.originY) * t.edgeB[k];
+        const int64_t dx = t.edgeA[k] * int64_t(x1 - x0), dy = t.edgeB[k] * int64_t(y1 - y0);
+        const int64_t reach = (std::abs(int64_t(t.edgeSubA[k])) + std::abs(int64_t(t.edgeSubB[k]))) * view.sampleReach;
+        outside = e + (dx > 0 ? dx : 0) + (dy > 0 ? dy : 0) + reach < 0;
+      }
+      if (!outside) emit(uint32_t(ty * tilesX + tx));
     }
-    if (sphereOutsideFrustum(draw, constants.eyePlanes)) {
-      ++s.drawsCulled;
-      continue;
-    }
-    if (!indicesValid(draw)) {
-      ++s.drawsInvalid;
-      continue;
-    }
-    if (vertices.size() < draw.vertexCount) vertices.resize(draw.vertexCount);
-    if (!transformVertices(draw, constants, vertices.data())) {
-      ++s.drawsInvalid;
-      continue;
-    }
-    s.trianglesIn += draw.triangleCount;
-    const ShadeContext shade = makeShadeContext(view.lights, draw.material, draw.uvs != nullptr);
-    DrawContext context(constants, draw, vertices.data(), buffers, shade, s);
-    for (uint32_t i = 0; i < draw.triangleCount; ++i) context.triangle(i);
-  }
 }
 
 }  // namespace
 
-struct Rasterizer::Pool {};
+void ViewWork::setup(uint32_t index) noexcept {
+  Chunk& c = chunks[index];
+  c.stats = Stats{};
+  c.records.clear();
+  c.pairTile.clear();
+  c.pairRecord.clear();
+  const size_t tileCount = size_t(tilesX) * size_t(tilesY);
+  try {
+    for (const Segment& s : c.segments) {
+      if (invalid[s.draw]) continue;
+      const DrawItem& d = job.draws[order[s.draw]];
+      TriangleSetup ts(constants, d, states[s.draw], s.draw, vertices.data() + vertexOffset[s.draw], c.records, c.stats);
+      for (uint32_t i = s.first; i < s.first + s.count; ++i) ts.triangle(i);
+    }
+    for (uint32_t r = 0; r < c.records.size(); ++r)
+      binRecord(c.records[r], constants, tilesX, [&](uint32_t tile) {
+        c.pairTile.push_back(tile);
+        c.pairRecord.push_back(r);
+      });
+    c.tileStart.assign(tileCount + 1, 0);
+    for (uint32_t t : c.pairTile) ++c.tileStart[t + 1];
+    for (size_t t = 0; t < tileCount; ++t) c.tileStart[t + 1] += c.tileStart[t];
+    c.tileRecords.resize(c.pairTile.size());
+    std::vector<uint32_t>& cursor = c.pairTile;  // reused: becomes the write cursor per pair
+    thread_local std::vector<uint32_t> fill;
+    fill.assign(c.tileStart.begin(), c.tileStart.end() - 1);
+    for (size_t p = 0; p < cursor.size(); ++p) c.tileRecords[fill[cursor[p]]++] = c.pairRecord[p];
+  } catch (...) {
+    // Out of memory while binning: this chunk draws nothing (counted as degenerate).
+    c.stats.trianglesDegenerate += c.records.size();
+    c.records.clear();
+    c.tileStart.assign(tileCount + 1, 0);
+    c.tileRecords.clear();
+  }
+}
 
-Rasterizer::Rasterizer() = default;
-Rasterizer::Rasterizer(RasterizerOptions options) : mThreads(options.threads > 0 ? options.threads : 0) {}
-Rasterizer::~Rasterizer() = default;
+void ViewWork::tile(uint32_t index) noexcept {
+  const int tx = int(index % uint32_t(tilesX)), ty = int(index / uint32_t(tilesX));
+  PixelRect rect{tx * TILE_SIZE, ty * TILE_SIZE, std::min((tx + 1) * TILE_SIZE, constants.width),
+                 std::min((ty + 1) * TILE_SIZE, constants.height)};
+  const auto t0 = Clock::now();
+  bool covered = false;
+  if (!clearOnly)
+    for (uint32_t k = 0; k < chunkCount && !covered; ++k)
+      covered = chunks[k].tileStart[index + 1] > chunks[k].tileStart[index];
+  if (!covered) {
+    clearTargetTile(constants, clearColour, rect, *job.target);
+    tilesEmpty.fetch_add(1, std::memory_order_relaxed);
+    nsResolve.fetch_add(nsSince(t0), std::memory_order_relaxed);
+    return;
+  }
+  thread_local TileBuffers buffers;
+  clearTileBuffers(constants, clearColour, rect, buffers);
+  TileContext tc;
+  tc.rect = rect;
+  tc.view = &constants;
+  tc.buffers = &buffers;
+  tc.surface = job.target->surface.empty() ? nullptr : job.target->surface.data();
+  for (uint32_t k = 0; k < chunkCount; ++k) {
+    const Chunk& c = chunks[k];
+    for (uint32_t i = c.tileStart[index]; i < c.tileStart[index + 1]; ++i) {
+      const TriangleRecord& t = c.records[c.tileRecords[i]];
+      rasterizeInTile(t, states[t.draw], tc);
+    }
+  }
+  const auto t1 = Clock::now();
+  resolveTile(constants, rect, buffers, *job.target);
+  nsRaster.fetch_add(uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count()),
+                     std::memory_order_relaxed);
+  nsResolve.fetch_add(nsSince(t1), std::memory_order_relaxed);
+  tilesCovered.fetch_add(1, std::memory_order_relaxed);
+  fragments.fetch_add(tc.fragments, std::memory_order_relaxed);
+  blocksOccluded.fetch_add(tc.blocksOccluded, std::memory_order_relaxed);
+}
+
+void ViewWork::finish() noexcept {
+  Stats s = prepared;
+  for (uint32_t k = 0; k < order.size(); ++k) {
+    if (invalid[k])
+      ++s.drawsInvalid;
+    else
+      s.trianglesIn += job.draws[order[k]].triangleCount;
+  }
+  for (uint32_t k = 0; k < chunkCount; ++k) addStats(s, chunks[k].stats);
+  s.fragmentsShaded += fragments.load();
+  s.blocksOccluded += blocksOccluded.load();
+  s.tilesCovered += tilesCovered.load();
+  s.tilesEmpty += tilesEmpty.load();
+  s.nsFrontEnd += nsFrontEnd.load();
+  s.nsRaster += nsRaster.load();
+  s.nsResolve += nsResolve.load();
+  if (job.stats) addStats(*job.stats, s);
+}
+
+// The persistent pool and the batch being rendered.
+struct Rasterizer::Pool {
+  std::vector<std::thread> workers;
+  std::mutex mutex;
+  std::condition_variable wake, done;
+  uint64_t generation = 0;
+  size_t finished = 0;
+  bool stop = false;
+  std::vector<std::unique_ptr<ViewWork>> views;
+  size_t viewCount = 0;
+  std::atomic<size_t> viewsDone{0};
+
+  void open(ViewWork& v, uint32_t phase) noexcept {
+    while (phase < DONE && v.jobCount[phase] == 0) ++phase;
+    if (phase == DONE) {
+      v.finish();
+      v.state.store(uint64_t(DONE) << 32, std::memory_order_release);
+      viewsDone.fetch_add(1, std::memory_order_acq_rel);
+      return;
+    }
+    v.remaining.store(v.jobCount[phase], std::memory_order_relaxed);
+    v.state.store(uint64_t(phase) << 32, std::memory_order_release);
+  }
+
+  void run(ViewWork& v, uint32_t phase, uint32_t index) noexcept {
+    switch (phase) {
+      case PREPARE:
+        try {
+          v.prepare();
+        } catch (...) {
+          // Allocation failed: nothing is drawn; the target is left as it is (maybe unsized).
+          v.order.clear();
+          v.transformJobs.clear();
+          v.chunkCount = 0;
+          v.prepared = Stats{};
+          v.prepared.drawsIn = v.prepared.drawsInvalid = v.job.draws.size();
+          v.clearOnly = true;
+          if (v.job.target->colour.size() != size_t(v.job.target->width) * size_t(v.job.target->height))
+            v.tilesX = v.tilesY = 0;
+        }
+        v.jobCount[TRANSFORM] = uint32_t(v.transformJobs.size());
+        v.jobCount[SETUP] = v.chunkCount;
+        v.jobCount[TILES] = uint32_t(v.tilesX * v.tilesY);
+        break;
+      case TRANSFORM: {
+        const auto t0 = Clock::now();
+        v.transform(index);
+        v.nsFrontEnd.fetch_add(nsSince(t0), std::memory_order_relaxed);
+        break;
+      }
+      case SETUP: {
+        const auto t0 = Clock::now();
+        v.setup(index);
+        v.nsFrontEnd.fetch_add(nsSince(t0), std::memory_order_relaxed);
+        break;
+      }
+      default:
+        v.tile(index);
+    }
+  }
+
+  // Takes jobs from the earliest views first until every view of the batch is done.
+  void work() noexcept {
+    size_t first = 0;
+    while (viewsDone.load(std::memory_order_acquire) < viewCount) {
+      bool ran = false;
+      for (size_t i = first; i < viewCount && !ran; ++i) {
+        ViewWork& v = *views[i];
+        const uint64_t seen = v.state.load(std::memory_order_acquire);
+        const uint32_t seenPhase = uint32_t(seen >> 32);
+        if (seenPhase >= DONE) {
+          if (i == first) ++first;
+          continue;
+        }
+        if (uint32_t(seen) >= v.jobCount[seenPhase]) continue;
+        const uint64_t got = v.state.fetch_add(1, std::memory_order_acq_rel);
+        const uint32_t phase = uint32_t(got >> 32), index = uint32_t(got);
+        if (phase >= DONE || index >= v.jobCount[phase]) continue;
+        run(v, phase, index);
+        if (v.remaining.fetch_sub(1, std::memory_order_acq_rel) == 1) open(v, phase + 1);
+        ran = true;
+      }
+      if (!ran) std::this_thread::yield();
+    }
+  }
+
+  void workerLoop() {
+    uint64_t seen = 0;
+    for (;;) {
+      {
+        std::unique_lock lock(mutex);
+        wake.wait(lock, [&] { return stop || generation != seen; });
+        if (stop) return;
+        seen = generation;
+      }
+      work();
+      std::lock_guard lock(mutex);
+      if (++finished == workers.size()) done.notify_one();
+    }
+  }
+
+  void render(std::span<const ViewJob> jobs) {
+    while (views.size() < jobs.size()) views.push_back(std::make_unique<ViewWork>());
+    viewCount = jobs.size();
+    viewsDone.store(0);
+    for (size_t i = 0; i < jobs.size(); ++i) {
+      ViewWork& v = *views[i];
+      v.job = jobs[i];
+      for (uint32_t& c : v.jobCount) c = 0;
+      v.jobCount[PREPARE] = 1;
+      v.fragments = v.blocksOccluded = v.tilesCovered = v.tilesEmpty = 0;
+      v.nsFrontEnd = v.nsRaster = v.nsResolve = 0;
+      v.remaining.store(1);
+      v.state.store(uint64_t(PREPARE) << 32);
+    }
+    if (workers.empty()) {
+      work();
+      return;
+    }
+    {
+      std::lock_guard lock(mutex);
+      finished = 0;
+      ++generation;
+    }
+    wake.notify_all();
+    work();
+    std::unique_lock lock(mutex);
+    done.wait(lock, [&] { return finished == workers.size(); });
+  }
+};
+
+Rasterizer::Rasterizer() : Rasterizer(RasterizerOptions{}) {}
+
+Rasterizer::Rasterizer(RasterizerOptions options)
+    : mPool(std::make_unique<Pool>()), mThreads(options.threads > 1 ? options.threads : 1) {
+  for (int i = 1; i < mThreads; ++i) mPool->workers.emplace_back([this] { mPool->workerLoop(); });
+}
+
+Rasterizer::~Rasterizer() {
+  {
+    std::lock_guard lock(mPool->mutex);
+    mPool->stop = true;
+  }
+  mPool->wake.notify_all();
+  for (auto& t : mPool->workers) t.join();
+}
+
 int Rasterizer::threads() const noexcept { return mThreads; }
 
 void Rasterizer::render(std::span<const ViewJob> jobs) {
+  std::vector<ViewJob> valid;
+  valid.reserve(jobs.size());
   for (const ViewJob& j : jobs)
-    if (j.view && j.target) render(*j.view, j.draws, *j.target, j.stats);
+    if (j.view && j.target) valid.push_back(j);
+  mPool->render(valid);
 }
 
 void Rasterizer::render(const View& view, std::span<const DrawItem> draws, Target& target, Stats* stats) {
-  Stats s;
-  s.drawsIn = draws.size();
-  try {
-    renderView(view, draws, target, s);
-  } catch (...) {
-    // Only allocation can throw (target or scratch memory): report every draw as not drawn.
-    s = Stats{};
-    s.drawsIn = draws.size();
-    s.drawsInvalid = draws.size();
-  }
-  if (stats) addStats(*stats, s);
+  const ViewJob job{&view, draws, &target, stats};
+  render(std::span<const ViewJob>(&job, 1));
 }
 
 }  // namespace cavern::raster

@@ -18,79 +18,87 @@ int clampInt(int64_t v, int lo, int hi) noexcept { return int(v < lo ? lo : (v >
 
 }  // namespace
 
-SetupResult setupTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
-                          int requiredSign, const ViewConstants& view, SetupTriangle& t) noexcept {
-  const ClipVertex* in[3] = {&a, &b, &c};
-  const double halfWidth = 0.5 * view.width, halfHeight = 0.5 * view.height;
-  double px[3], py[3];
-  int64_t sx[3], sy[3];
-  for (int i = 0; i < 3; ++i) {
-    const double w = in[i]->w;
-    if (!(w > 0.0)) return SetupResult::Degenerate;
-    px[i] = (in[i]->x / w + 1.0) * halfWidth;
-    py[i] = (1.0 - in[i]->y / w) * halfHeight;
-    if (!(std::fabs(px[i]) <= SNAP_LIMIT_PX && std::fabs(py[i]) <= SNAP_LIMIT_PX))
-      return SetupResult::Degenerate;
-    sx[i] = int64_t(std::nearbyint(px[i] * double(ONE)));
-    sy[i] = int64_t(std::nearbyint(py[i] * double(ONE)));
-  }
-  const int64_t area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
+bool setupVertexFromClip(const ClipVertex& v, const ViewConstants& view, float* varyings,
+                         SetupVertex& out) noexcept {
+  if (!(v.w > 0.0)) return false;
+  double px, py;
+  pixelFromClip(v.x, v.y, v.w, view, px, py);
+  if (!(std::fabs(px) <= SNAP_LIMIT_PX && std::fabs(py) <= SNAP_LIMIT_PX)) return false;
+  out.px = px;
+  out.py = py;
+  out.sx = int64_t(std::nearbyint(px * double(ONE)));
+  out.sy = int64_t(std::nearbyint(py * double(ONE)));
+  out.invW = 1.0 / v.w;
+  out.depth = v.z / v.w;
+  for (int m = 0; m < VARYING_COUNT; ++m) varyings[m] = float(v.varyings[m]);
+  out.varyings = varyings;
+  return true;
+}
+
+SetupResult setupTriangle(const SetupVertex& a, const SetupVertex& b, const SetupVertex& c,
+                          int requiredSign, const ViewConstants& view, int& screenSign,
+                          TriangleRecord& t) noexcept {
+  const SetupVertex* in[3] = {&a, &b, &c};
+  const int64_t area = (b.sx - a.sx) * (c.sy - a.sy) - (c.sx - a.sx) * (b.sy - a.sy);
   if (area == 0) return SetupResult::Degenerate;
   const int sign = area > 0 ? 1 : -1;
-  t.screenSign = sign;
+  screenSign = sign;
   if (requiredSign != 0 && sign != requiredSign) return SetupResult::WrongFacing;
 
   // Rasterize with a positive area: swap vertices 1 and 2 of a negative one.
-  const int order[3] = {0, sign > 0 ? 1 : 2, sign > 0 ? 2 : 1};
+  const SetupVertex* v[3] = {in[0], sign > 0 ? in[1] : in[2], sign > 0 ? in[2] : in[1]};
 
-  // Pixels whose centres (ONE i + HALF) lie in the snapped bounding box, clipped to the viewport.
-  int64_t minX = sx[0], maxX = sx[0], minY = sy[0], maxY = sy[0];
+  // Pixels with a sample (centre + offset within sampleReach) in the snapped bounding box.
+  int64_t minX = v[0]->sx, maxX = v[0]->sx, minY = v[0]->sy, maxY = v[0]->sy;
   for (int i = 1; i < 3; ++i) {
-    minX = sx[i] < minX ? sx[i] : minX;
-    maxX = sx[i] > maxX ? sx[i] : maxX;
-    minY = sy[i] < minY ? sy[i] : minY;
-    maxY = sy[i] > maxY ? sy[i] : maxY;
+    minX = v[i]->sx < minX ? v[i]->sx : minX;
+    maxX = v[i]->sx > maxX ? v[i]->sx : maxX;
+    minY = v[i]->sy < minY ? v[i]->sy : minY;
+    maxY = v[i]->sy > maxY ? v[i]->sy : maxY;
   }
-  t.bounds.x0 = clampInt(ceilDiv(minX - HALF, ONE), 0, view.width);
-  t.bounds.x1 = clampInt(floorDiv(maxX - HALF, ONE) + 1, 0, view.width);
-  t.bounds.y0 = clampInt(ceilDiv(minY - HALF, ONE), 0, view.height);
-  t.bounds.y1 = clampInt(floorDiv(maxY - HALF, ONE) + 1, 0, view.height);
+  const int64_t reach = view.sampleReach;
+  t.bounds.x0 = clampInt(ceilDiv(minX - HALF - reach, ONE), 0, view.width);
+  t.bounds.x1 = clampInt(floorDiv(maxX - HALF + reach, ONE) + 1, 0, view.width);
+  t.bounds.y0 = clampInt(ceilDiv(minY - HALF - reach, ONE), 0, view.height);
+  t.bounds.y1 = clampInt(floorDiv(maxY - HALF + reach, ONE) + 1, 0, view.height);
   if (t.bounds.empty()) return SetupResult::NoSamples;
   t.originX = t.bounds.x0;
   t.originY = t.bounds.y0;
+  t.small = (maxX - minX) <= SMALL_TRIANGLE_PX * ONE && (maxY - minY) <= SMALL_TRIANGLE_PX * ONE;
 
-  // Edge k runs from vertex k to vertex k+1 (after reordering); inside is E > 0.
   const int64_t originSx = ONE * t.originX + HALF, originSy = ONE * t.originY + HALF;
   for (int k = 0; k < 3; ++k) {
-    const int i = order[k], j = order[(k + 1) % 3];
-    const int64_t dx = sx[j] - sx[i], dy = sy[j] - sy[i];
+    const SetupVertex& p = *v[k];
+    const SetupVertex& q = *v[(k + 1) % 3];
+    const int64_t dx = q.sx - p.sx, dy = q.sy - p.sy;
     // Top-left rule in pixel coordinates (y down) with a positive area: a left edge goes up
-    // (dy < 0), a top edge is horizontal going right. Other edges exclude centres on them.
+    // (dy < 0), a top edge is horizontal going right. Other edges exclude samples on them.
     const bool topLeft = dy < 0 || (dy == 0 && dx > 0);
-    EdgeFunction& e = t.edges[k];
-    e.atOrigin = dx * (originSy - sy[i]) - dy * (originSx - sx[i]) - (topLeft ? 0 : 1);
-    e.stepX = -dy * ONE;
-    e.stepY = dx * ONE;
+    t.edgeC[k] = dx * (originSy - p.sy) - dy * (originSx - p.sx) - (topLeft ? 0 : 1);
+    t.edgeA[k] = -dy * ONE;
+    t.edgeB[k] = dx * ONE;
+    t.edgeSubA[k] = int32_t(-dy);
+    t.edgeSubB[k] = int32_t(dx);
   }
 
   // Interpolation planes from the unsnapped positions (the true geometry); from the snapped ones
   // when snapping changed the sign of a sliver's area or the unsnapped area vanished.
   double qx[3], qy[3];
   for (int k = 0; k < 3; ++k) {
-    qx[k] = px[order[k]];
-    qy[k] = py[order[k]];
+    qx[k] = v[k]->px;
+    qy[k] = v[k]->py;
   }
   double areaD = (qx[1] - qx[0]) * (qy[2] - qy[0]) - (qx[2] - qx[0]) * (qy[1] - qy[0]);
   if (!(areaD > 0.0) || !std::isfinite(areaD)) {
     for (int k = 0; k < 3; ++k) {
-      qx[k] = double(sx[order[k]]) / double(ONE);
-      qy[k] = double(sy[order[k]]) / double(ONE);
+      qx[k] = double(v[k]->sx) / double(ONE);
+      qy[k] = double(v[k]->sy) / double(ONE);
     }
     areaD = (qx[1] - qx[0]) * (qy[2] - qy[0]) - (qx[2] - qx[0]) * (qy[1] - qy[0]);
   }
   const double ox = t.originX + 0.5, oy = t.originY + 0.5;
   const double invArea = 1.0 / areaD;
-  t.depth = LinearPlane{};
+  t.depth[0] = t.depth[1] = t.depth[2] = 0.0;
   float depthMin = 0, depthMax = 0;
   for (int k = 0; k < 3; ++k) {
     const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
@@ -99,21 +107,57 @@ SetupResult setupTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVe
         ((qx[k1] - ox) * (qy[k2] - oy) - (qx[k2] - ox) * (qy[k1] - oy)) * invArea;
     const double lambdaDx = (qy[k1] - qy[k2]) * invArea;
     const double lambdaDy = (qx[k2] - qx[k1]) * invArea;
-    const ClipVertex& v = *in[order[k]];
-    const double invW = 1.0 / v.w;
-    t.q[k] = LinearPlane{lambdaAtOrigin * invW, lambdaDx * invW, lambdaDy * invW};
-    const double depth = v.z * invW;
-    t.depth.atOrigin += lambdaAtOrigin * depth;
-    t.depth.dx += lambdaDx * depth;
-    t.depth.dy += lambdaDy * depth;
-    const float depthF = float(depth);
+    const SetupVertex& p = *v[k];
+    t.q[k][0] = lambdaAtOrigin * p.invW;
+    t.q[k][1] = lambdaDx * p.invW;
+    t.q[k][2] = lambdaDy * p.invW;
+    t.depth[0] += lambdaAtOrigin * p.depth;
+    t.depth[1] += lambdaDx * p.depth;
+    t.depth[2] += lambdaDy * p.depth;
+    const float depthF = float(p.depth);
     depthMin = k == 0 || depthF < depthMin ? depthF : depthMin;
     depthMax = k == 0 || depthF > depthMax ? depthF : depthMax;
-    for (int m = 0; m < VARYING_COUNT; ++m) t.varyings[k][m] = float(v.varyings[m]);
+    for (int m = 0; m < VARYING_COUNT; ++m) t.varyings[k][m] = p.varyings[m];
   }
   t.depthMin = depthMin;
   t.depthMax = depthMax;
   return SetupResult::Ok;
+}
+
+namespace {
+
+Vec3f varyingVec3(const float* v, int at) noexcept { return Vec3f(v[at], v[at + 1], v[at + 2]); }
+
+Vec3f unitOr(const Vec3f& n, const Vec3f& fallback) noexcept {
+  const float len = glm::length(n);
+  return len > 0.0f && std::isfinite(len) ? n / len : fallback;
+}
+
+}  // namespace
+
+void lightTriangle(const DrawState& d, TriangleRecord& t) noexcept {
+  const float flip = t.backFacing ? -1.0f : 1.0f;
+  if (d.shading == ShadingModel::Flat) {
+    Vec3f centroid(0.0f);
+    for (int k = 0; k < 3; ++k) centroid += varyingVec3(t.varyings[k], VARYING_EYE_POSITION) / 3.0f;
+    // The geometric face normal, turned to the side the eye sees (the rendered side).
+    const Vec3f p0 = varyingVec3(t.varyings[0], VARYING_EYE_POSITION);
+    Vec3f face = glm::cross(varyingVec3(t.varyings[1], VARYING_EYE_POSITION) - p0,
+                            varyingVec3(t.varyings[2], VARYING_EYE_POSITION) - p0);
+    if (glm::dot(face, centroid) > 0.0f) face = -face;
+    const float pLen = glm::length(centroid);
+    const Vec3f towardsEye = pLen > 0.0f ? -centroid / pLen : Vec3f(0.0f, 0.0f, 1.0f);
+    const Vec3f n = unitOr(face, towardsEye);
+    t.colour[0] = lightSurface(d.shade, d.shade.baseColour, centroid, n);
+    return;
+  }
+  for (int k = 0; k < 3; ++k) {
+    const Vec3f p = varyingVec3(t.varyings[k], VARYING_EYE_POSITION);
+    const float pLen = glm::length(p);
+    const Vec3f towardsEye = pLen > 0.0f ? -p / pLen : Vec3f(0.0f, 0.0f, 1.0f);
+    const Vec3f n = unitOr(varyingVec3(t.varyings[k], VARYING_EYE_NORMAL) * flip, towardsEye);
+    t.colour[k] = lightSurface(d.shade, d.shade.baseColour, p, n);
+  }
 }
 
 }  // namespace cavern::raster

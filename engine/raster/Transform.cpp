@@ -25,12 +25,13 @@ bool finite(float a) noexcept { return std::isfinite(a); }
 
 }  // namespace
 
-bool transformVertices(const DrawItem& draw, const ViewConstants& view, TransformedVertex* out) noexcept {
+bool transformVertices(const DrawItem& draw, const ViewConstants& view, uint32_t first, uint32_t count,
+                       TransformedVertex* out) noexcept {
   const Mat4f& eyeFromModel = draw.eyeFromModel;
   const Mat4f clipFromModel = drawClipFromModel(draw, view.clipFromEye);
   const Mat3f& normalFromModel = draw.eyeNormalFromModel;
   bool ok = true;
-  for (uint32_t i = 0; i < draw.vertexCount; ++i) {
+  for (uint32_t i = first; i < first + count; ++i) {
     const float* p = draw.positions + 3 * size_t(i);
     // The public per-vertex path (VertexTransform.h), so accuracy tests measure this code.
     const Vec4f eye = eyeFromModelPoint(eyeFromModel, Vec3f(p[0], p[1], p[2]));
@@ -50,10 +51,15 @@ bool transformVertices(const DrawItem& draw, const ViewConstants& view, Transfor
     } else {
       v.uv = Vec2f(0.0f);
     }
-    ok &= finite(clip.x) & finite(clip.y) & finite(clip.z) & finite(clip.w) & finite(eye.x) &
-          finite(eye.y) & finite(eye.z) & finite(v.eyeNormal.x) & finite(v.eyeNormal.y) &
-          finite(v.eyeNormal.z) & finite(v.uv.x) & finite(v.uv.y);
+    const bool clipFinite = finite(clip.x) & finite(clip.y) & finite(clip.z) & finite(clip.w);
+    ok &= clipFinite & finite(eye.x) & finite(eye.y) & finite(eye.z) & finite(v.eyeNormal.x) &
+          finite(v.eyeNormal.y) & finite(v.eyeNormal.z) & finite(v.uv.x) & finite(v.uv.y);
     v.outcode = computeOutcode(clip, view);
+    if (clipFinite && !(v.outcode & OUT_CLIP_MASK)) {
+      pixelFromClip(clip.x, clip.y, clip.w, view, v.px, v.py);
+      v.sx = int32_t(std::nearbyint(v.px * double(SUBPIXEL_ONE)));
+      v.sy = int32_t(std::nearbyint(v.py * double(SUBPIXEL_ONE)));
+    }
   }
   return ok;
 }

@@ -1,7 +1,6 @@
 // Renders one frame: every wall and every eye of a display, from one head sample, with timings.
 #pragma once
 
-#include <memory>
 #include <vector>
 
 #include "cavern/display/DisplayConfig.h"
@@ -18,7 +17,7 @@ struct WallEyeView {
   ViewSpec view;            // the projection used (visible == false: not rendered, cleared)
   raster::Target target;    // the rendered image (width x height of the wall)
   raster::Stats stats;
-  double renderMs = 0.0;    // wall-clock time spent rendering this view
+  double renderMs = 0.0;    // thread time spent on this view (all stages, all threads), ms
 };
 
 struct Frame {
@@ -28,7 +27,10 @@ struct Frame {
 };
 
 struct FrameRendererOptions {
-  int threads = 0;  // worker threads for views; 0 = render inline on the calling thread
+  int threads = 0;        // rasterizer threads (the calling thread is one of them); 0 or 1: inline
+  bool depth = true;      // fill each view's Target::depth (eye-distance AOVs need it)
+  bool ids = true;        // fill each view's Target::id
+  int samples = 1;        // anti-aliasing samples per pixel: 1, 4 or 16
 };
 
 class FrameRenderer {
@@ -45,14 +47,14 @@ public:
   const DisplayConfig& display() const noexcept { return *mDisplay; }
 
 private:
-  struct Workers;
-  void renderView(WallEyeView& v, std::vector<raster::DrawItem>& scratch);
-
   const DisplayConfig* mDisplay;
   SceneDraws mDraws;
   Vec4f mBackground;
-  std::unique_ptr<Workers> mWorkers;
-  std::vector<raster::DrawItem> mScratch;
+  FrameRendererOptions mOptions;
+  raster::Rasterizer mRasterizer;
+  std::vector<std::vector<raster::DrawItem>> mDrawLists;  // per view, reused
+  std::vector<raster::View> mRasterViews;
+  std::vector<raster::ViewJob> mJobs;
 };
 
 }  // namespace cavern

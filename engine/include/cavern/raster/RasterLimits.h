@@ -22,8 +22,27 @@ inline constexpr int32_t MAX_VIEWPORT_PX = 16384;
 // is skipped with one test, a block fully inside skips the per-pixel edge tests.
 inline constexpr int BLOCK_SIZE = 8;
 
-// Tile size for binning and threading.
+// Tile size for binning and threading: a tile's depth and colour (64 x 64 x 4 B = 16 KB each at
+// one sample) stay in L1/L2 while its triangles are rasterized; 1024 x 768 is 16 x 12 tiles, a
+// few dozen tiles per worker, enough to balance two to eight threads.
 inline constexpr int TILE_SIZE = 64;
+inline constexpr int TILE_PIXELS = TILE_SIZE * TILE_SIZE;
+inline constexpr int TILE_BLOCKS = (TILE_SIZE / BLOCK_SIZE) * (TILE_SIZE / BLOCK_SIZE);
+
+// Most samples per pixel (the 16x pattern).
+inline constexpr int MAX_SAMPLES = 16;
+
+// Triangles per set-up/binning job: small enough that a view's binning spreads over threads,
+// large enough that per-job costs (a counting sort over the view's tiles) stay below 5 %.
+inline constexpr uint32_t CHUNK_TRIANGLES = 4096;
+
+// Vertices per transform job (one draw's vertices are split into jobs of this size).
+inline constexpr uint32_t TRANSFORM_JOB_VERTICES = 16384;
+
+// A triangle whose bounding box spans at most this many pixels each way uses 32-bit lanes for
+// its edge functions everywhere (|E| < 2 (extent * 256)^2 = 2^31 at 128 px); larger ones use them
+// per 8x8 block when the block's edge values fit, else exact 64-bit arithmetic.
+inline constexpr int SMALL_TRIANGLE_PX = 96;
 
 // Polygons after clipping against near + 4 guard planes: 3 + 5 vertices at most.
 inline constexpr int MAX_CLIPPED_VERTICES = 8;

@@ -1,0 +1,135 @@
+// Eight-lane float and int vectors for the per-pixel loops, portable through GCC vector extensions.
+//
+// One code path per build: with -mavx2 (CAVERN_SIMD=AVX2) the compiler maps an 8-lane vector to
+// one ymm register, else to two xmm registers (SSE2). Every operation is an elementwise IEEE
+// operation (no fused multiply-add: -ffp-contract=off; exact sqrt and division; no approximate
+// reciprocals), so both builds give bit-identical images.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace cavern::raster::simd {
+
+inline constexpr int LANES = 8;
+
+typedef float vf8 __attribute__((vector_size(32)));
+typedef int32_t vi8 __attribute__((vector_size(32)));
+typedef uint32_t vu8 __attribute__((vector_size(32)));
+
+inline vf8 splat(float a) noexcept { return vf8{a, a, a, a, a, a, a, a}; }
+inline vi8 splati(int32_t a) noexcept { return vi8{a, a, a, a, a, a, a, a}; }
+inline vf8 laneIndex() noexcept { return vf8{0, 1, 2, 3, 4, 5, 6, 7}; }
+inline vi8 laneIndexi() noexcept { return vi8{0, 1, 2, 3, 4, 5, 6, 7}; }
+
+inline vf8 load(const float* p) noexcept {
+  vf8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline vu8 loadu(const uint32_t* p) noexcept {
+  vu8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(float* p, vf8 v) noexcept { std::memcpy(p, &v, sizeof v); }
+inline void storeu(uint32_t* p, vu8 v) noexcept { std::memcpy(p, &v, sizeof v); }
+
+// Masks are all-ones (-1) or zero per lane.
+inline vf8 select(vi8 mask, vf8 a, vf8 b) noexcept { return mask ? a : b; }
+inline vu8 selectu(vi8 mask, vu8 a, vu8 b) noexcept { return mask ? a : b; }
+inline vf8 vmin(vf8 a, vf8 b) noexcept { return a < b ? a : b; }
+inline vf8 vmax(vf8 a, vf8 b) noexcept { return a > b ? a : b; }
+
+// Bit i set when lane i of the mask is set (masks are all-ones or zero: the sign bit decides).
+inline uint32_t bits(vi8 mask) noexcept {
+#if defined(__AVX__)
+  return uint32_t(__builtin_ia32_movmskps256((vf8)mask));
+#elif defined(__SSE__)
+  typedef float vf4 __attribute__((vector_size(16)));
+  const vf4 lo = {((vf8)mask)[0], ((vf8)mask)[1], ((vf8)mask)[2], ((vf8)mask)[3]};
+  const vf4 hi = {((vf8)mask)[4], ((vf8)mask)[5], ((vf8)mask)[6], ((vf8)mask)[7]};
+  return uint32_t(__builtin_ia32_movmskps(lo)) | uint32_t(__builtin_ia32_movmskps(hi)) << 4;
+#else
+  uint32_t m = 0;
+  for (int i = 0; i < LANES; ++i) m |= uint32_t(mask[i] != 0) << i;
+  return m;
+#endif
+}
+// Lane i set when bit i is set.
+inline vi8 maskFromBits(uint32_t b) noexcept {
+  const vi8 bit = vi8{1, 2, 4, 8, 16, 32, 64, 128};
+  return (splati(int32_t(b)) & bit) != 0;
+}
+
+inline vf8 sqrt(vf8 a) noexcept {
+#if defined(__AVX__)
+  return __builtin_ia32_sqrtps256(a);
+#else
+  vf8 r;
+  for (int i = 0; i < LANES; ++i) r[i] = std::sqrt(a[i]);
+  return r;
+#endif
+}
+
+// floor for |a| < 2^23 (the callers' range); larger values are returned unchanged.
+inline vf8 floor(vf8 a) noexcept {
+  const vf8 big = splat(8388608.0f);
+  const vi8 small = (a < big) & (a > -big);
+  const vf8 t = __builtin_convertvector(__builtin_convertvector(a, vi8), vf8);
+  const vf8 f = t - select(t > a, splat(1.0f), splat(0.0f));
+  return select(small, f, a);
+}
+
+// 2^a for a in [-126, 127]: 2^round(a) times a degree-6 Taylor polynomial of 2^f on
+// f in [-0.5, 0.5] (truncation error < 1.3e-7 relative); below -126 returns 0, above 127 +inf.
+inline vf8 exp2(vf8 a) noexcept {
+  const vf8 x = vmin(vmax(a, splat(-126.0f)), splat(127.0f));
+  const vf8 i = floor(x + splat(0.5f));
+  const vf8 f = x - i;  // [-0.5, 0.5]
+  // 2^f = sum (f ln 2)^k / k!, Horner form.
+  vf8 p = splat(1.5403530e-4f);
+  p = p * f + splat(1.3333558e-3f);
+  p = p * f + splat(9.6181291e-3f);
+  p = p * f + splat(5.5504109e-2f);
+  p = p * f + splat(2.4022651e-1f);
+  p = p * f + splat(6.9314718e-1f);
+  p = p * f + splat(1.0f);
+  const vi8 e = (__builtin_convertvector(i, vi8) + 127) << 23;
+  vf8 scale;
+  std::memcpy(&scale, &e, sizeof scale);
+  const vf8 r = p * scale;
+  return select(a < splat(-126.0f), splat(0.0f), select(a > splat(127.0f), splat(INFINITY), r));
+}
+
+// log2(a) for normal a > 0 (absolute error < 3e-7 on the mantissa polynomial); a <= 0 gives
+// -inf (the callers clamp first).
+inline vf8 log2(vf8 a) noexcept {
+  vi8 bitsA;
+  std::memcpy(&bitsA, &a, sizeof bitsA);
+  const vi8 exponent = ((bitsA >> 23) & 0xFF) - 127;
+  const vi8 mantissaBits = (bitsA & 0x007FFFFF) | (127 << 23);
+  vf8 m;  // [1, 2)
+  std::memcpy(&m, &mantissaBits, sizeof m);
+  // log2(m) = 2 atanh(s) / ln 2 with s = (m - 1) / (m + 1) in [0, 1/3): odd series to s^11.
+  const vf8 s = (m - splat(1.0f)) / (m + splat(1.0f));
+  const vf8 s2 = s * s;
+  vf8 p = splat(2.0f / 11.0f);
+  p = p * s2 + splat(2.0f / 9.0f);
+  p = p * s2 + splat(2.0f / 7.0f);
+  p = p * s2 + splat(2.0f / 5.0f);
+  p = p * s2 + splat(2.0f / 3.0f);
+  p = p * s2 + splat(2.0f);
+  const vf8 r = p * s * splat(1.4426950408889634f) + __builtin_convertvector(exponent, vf8);
+  return select(a > splat(0.0f), r, splat(-INFINITY));
+}
+
+// x^y for x in [0, 1], y > 0 (the specular term): 0 where x <= 0.
+inline vf8 powUnit(vf8 x, float y) noexcept {
+  const vi8 positive = x > splat(0.0f);
+  const vf8 r = exp2(splat(y) * log2(select(positive, x, splat(1.0f))));
+  return select(positive, r, splat(0.0f));
+}
+
+}  // namespace cavern::raster::simd
