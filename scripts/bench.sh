@@ -12,7 +12,7 @@
 #                build/release (e.g. a session's own build folder)
 #
 # Steps:
-#   1. builds Release (scripts/build.sh release; only the two programs it runs)
+#   1. builds Release (scripts/build.sh release; only the programs it runs)
 #   2. build/release/bench/llvmpipe/llvmpipe_compare twice: as is, and with GLIBC_TUNABLES set so
 #      that glibc's malloc keeps llvmpipe's per-frame buffers mapped (it faults them back in every
 #      frame otherwise); merges both into compare.csv against the faster llvmpipe run
@@ -43,9 +43,9 @@ done
 
 model=/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb
 tunables="glibc.malloc.mmap_threshold=2147483647:glibc.malloc.trim_threshold=4294967295:glibc.malloc.top_pad=268435456"
-bin="${build_dir:-$here/build/release}"
+bin=$(cd "$here" && realpath -m "${build_dir:-build/release}")
 if [ "$quick" = 1 ]; then compare_opts=(--quick); replay_frames=90; callgrind_frames=1
-else compare_opts=(); replay_frames=900; callgrind_frames=5; fi
+else compare_opts=(); replay_frames=900; callgrind_frames=3; fi
 mkdir -p "$out"
 work=$(mktemp -d "${TMPDIR:-/tmp}/cavern_bench.XXXXXX")
 trap 'rm -rf "$work"' EXIT
@@ -54,9 +54,9 @@ start=$(date +%s)
 echo "== 1. build (Release)"
 if [ "$build" = 1 ] && [ -n "$build_dir" ]; then
   cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$build_dir" -j "$(nproc 2>/dev/null || echo 2)" --target cavern llvmpipe_compare
+  cmake --build "$build_dir" -j "$(nproc 2>/dev/null || echo 2)" --target cavern llvmpipe_compare valgrind_hwy_shim
 elif [ "$build" = 1 ]; then
-  CAVERN_BUILD_TARGETS="${CAVERN_BUILD_TARGETS:-cavern llvmpipe_compare}" "$here/scripts/build.sh" release
+  CAVERN_BUILD_TARGETS="${CAVERN_BUILD_TARGETS:-cavern llvmpipe_compare valgrind_hwy_shim}" "$here/scripts/build.sh" release
 fi
 for f in "$bin/cli/cavern" "$bin/bench/llvmpipe/llvmpipe_compare"; do
   [ -x "$f" ] || { echo "bench.sh: $f is missing (EGL/OpenGL dev files? scripts/install-deps.sh)" >&2; exit 1; }
@@ -119,24 +119,45 @@ echo "== 3. full CAVE: cavern replay, cave4.json stereo, 2CylinderEngine.glb, $r
   --out "$work/replay" --quiet
 cp "$work/replay/summary.json" "$out/cave_replay_summary.json"
 json_number() { sed -n "s/.*\"$1\": \([0-9.eE+-]*\).*/\1/p" "$2" | head -1; }
-p50=$(json_number p50 "$work/replay/summary.json")
-p99=$(json_number p99 "$work/replay/summary.json")
+p50=$(printf '%.2f' "$(json_number p50 "$work/replay/summary.json")")
+p99=$(printf '%.2f' "$(json_number p99 "$work/replay/summary.json")")
 echo "replay frame time: p50 $p50 ms, p99 $p99 ms (goal: p99 <= 11.1 ms, 90 Hz)"
 
 echo
 echo "== 4. callgrind: $callgrind_frames replay frame(s), --threads 0, counted inside FrameRenderer::render only"
-valgrind --tool=callgrind --callgrind-out-file="$work/callgrind.out" --toggle-collect='cavern::FrameRenderer::render*' \
+# libhwy (via OpenImageIO and libjxl) executes RDTSCP when it loads, which valgrind 3.19 cannot
+# decode on this CPU: preload bench/llvmpipe/ValgrindHwyShim.cpp, which replaces that one call.
+preload=""
+if ldd "$bin/cli/cavern" 2>/dev/null | grep libhwy >/dev/null; then  # not grep -q: pipefail
+  preload="$bin/bench/llvmpipe/libvalgrind_hwy_shim.so"
+  [ -f "$preload" ] || { echo "bench.sh: $preload is missing (build target valgrind_hwy_shim)" >&2; exit 1; }
+fi
+LD_PRELOAD="$preload${LD_PRELOAD:+:$LD_PRELOAD}" valgrind --tool=callgrind --callgrind-out-file="$work/callgrind.out" --toggle-collect='cavern::FrameRenderer::render(*' \
   "$bin/cli/cavern" replay --scene "$model" --frames "$callgrind_frames" --threads 0 --images none \
   --out "$work/callgrind_replay" --quiet > "$work/callgrind.log" 2>&1 || { cat "$work/callgrind.log" >&2; exit 1; }
 total_ir=$(sed -n 's/^\(summary\|totals\): *\([0-9]*\).*/\2/p' "$work/callgrind.out" | head -1)
 ir_per_frame=$(awk -v t="$total_ir" -v f="$callgrind_frames" 'BEGIN { printf "%.0f", t / f }')
 echo "instructions per frame: $ir_per_frame ($total_ir over $callgrind_frames frame(s))"
-callgrind_annotate --inclusive=no "$work/callgrind.out" 2>/dev/null | sed -n '/^-\{10,\}/,$p' | head -40 > "$out/callgrind_top.txt" || true
-sed -n '1,30p' "$out/callgrind_top.txt"
+top_functions() {  # $1: yes (inclusive) or no (self): the function table of callgrind_annotate
+  callgrind_annotate --auto=no --inclusive="$1" "$work/callgrind.out" 2>/dev/null |
+    awk '/file:function/ { table = 1; getline; next } table && NF' | head -"$2" || true
+}
+{
+  echo "callgrind, $callgrind_frames replay frame(s) of 2CylinderEngine.glb on cave4.json, --threads 0, collected inside"
+  echo "FrameRenderer::render only: $total_ir instructions, $ir_per_frame per frame"
+  echo
+  echo "self (exclusive) instructions, top 20:"
+  top_functions no 20
+  echo
+  echo "inclusive instructions, top 30:"
+  top_functions yes 30
+} > "$out/callgrind_top.txt"
+echo "top functions (self instructions):"
+top_functions no 15 | cut -c1-160
 
 elapsed=$(( $(date +%s) - start ))
 {
-  echo "scripts/bench.sh$( [ "$quick" = 1 ] && echo ' --quick') on $(date -u +%Y-%m-%dT%H:%MZ), commit $(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo '?')"
+  echo "scripts/bench.sh$( [ "$quick" = 1 ] && echo ' --quick') on $(date -u +%Y-%m-%dT%H:%MZ), commit $(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo '?')$(git -C "$here" diff --quiet HEAD -- engine 2>/dev/null || echo ' + uncommitted engine changes')"
   echo "machine: $(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(free -g | awk '/^Mem:/ {print $2}') GiB;" \
        "GL: $(awk -F, 'NR == 2 { print $10 }' "$out/compare_default_malloc.csv"); threads $threads"
   echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -145,7 +166,8 @@ elapsed=$(( $(date +%s) - start ))
   comparison_table
   echo
   echo "full CAVE replay ($replay_frames frames, 8 views): p50 $p50 ms, p99 $p99 ms (goal p99 <= 11.1 ms)"
-  echo "callgrind ($callgrind_frames frame(s), --threads 0): $ir_per_frame instructions per frame"
+  echo "callgrind ($callgrind_frames frame(s), --threads 0): $ir_per_frame instructions per frame; top functions (self):"
+  top_functions no 12 | cut -c1-200
   echo "took ${elapsed} s"
 } > "$out/summary.txt"
 echo

@@ -27,8 +27,10 @@ void compareTargets(const raster::Target& cavern, const raster::Target& gl, Agre
       continue;
     }
     ++into.bothCovered;
-    if (!(std::fabs(double(a) - double(b)) <= DEPTH_REL_TOL * std::max(double(a), double(b)))) continue;
+    const double rel = std::fabs(double(a) - double(b)) / std::max(double(a), double(b));
+    if (!(rel <= DEPTH_REL_TOL)) continue;
     ++into.depthAgrees;
+    into.maxRelDepthDiff = std::max(into.maxRelDepthDiff, rel);
     const uint32_t pa = cavern.colour[i], pb = gl.colour[i];
     bool close = true;
     for (int shift = 0; shift < 24; shift += 8)

@@ -22,6 +22,7 @@ struct Agreement {
   uint64_t colourAgrees = 0;    // both covered, depth agrees, every RGB channel within COLOUR_TOL
   uint64_t onlyCavern = 0;      // covered by cavern only
   uint64_t onlyGl = 0;          // covered by GL only
+  double maxRelDepthDiff = 0.0; // largest |a - b| / max(a, b) among pixels whose depth agrees
 
   double coverageShare() const noexcept { return pixels ? double(coverageAgrees) / pixels : 0.0; }
   double depthShare() const noexcept { return pixels ? double(depthAgrees) / pixels : 0.0; }

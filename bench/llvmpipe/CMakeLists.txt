@@ -1,5 +1,10 @@
 # bench/llvmpipe/: llvmpipe_compare, cavern's rasterizer against OpenGL on Mesa llvmpipe (EGL,
 # surfaceless) on the same scenes, matrices and resolutions. Built only where EGL and OpenGL are.
+
+# Preloaded by scripts/bench.sh under valgrind (see the file: libhwy's RDTSCP at load time).
+add_library(valgrind_hwy_shim MODULE ValgrindHwyShim.cpp)
+target_link_libraries(valgrind_hwy_shim PRIVATE cavern_options)
+
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL QUIET COMPONENTS EGL OpenGL)
 if(NOT (OpenGL_EGL_FOUND AND OpenGL_OpenGL_FOUND))

@@ -342,7 +342,7 @@ void writeCsv(const std::string& path, const std::vector<Result>& results, const
        "cavern_triangles_rasterized,cavern_fragments_shaded,"
        "llvmpipe_ms_median,llvmpipe_ms_best,llvmpipe_mtri_s,llvmpipe_mpix_s,ratio_llvmpipe_over_cavern,"
        "coverage_agree,depth_agree,colour_agree,depth_rel_tol,pixels_both_covered,pixels_only_cavern,pixels_only_llvmpipe,"
-       "pixels_depth_differs\n";
+       "pixels_depth_differs,max_rel_depth_diff_agreeing\n";
   for (const Result& r : results) {
     f << r.scene << "," << r.views << "," << r.width << "," << r.height << "," << r.pixels << "," << r.triangles << ","
       << o.threads << "," << o.frames << "," << mallocMode << "," << csvField(renderer) << ",";
@@ -367,9 +367,9 @@ void writeCsv(const std::string& path, const std::vector<Result>& results, const
     f << "," << DEPTH_REL_TOL << ",";
     if (r.agreement)
       f << r.agreement->bothCovered << "," << r.agreement->onlyCavern << "," << r.agreement->onlyGl << ","
-        << (r.agreement->coverageAgrees - r.agreement->depthAgrees);
+        << (r.agreement->coverageAgrees - r.agreement->depthAgrees) << "," << r.agreement->maxRelDepthDiff;
     else
-      f << ",,,";
+      f << ",,,,";
     f << "\n";
   }
 }
