@@ -62,6 +62,9 @@ for f in "$bin/cli/cavern" "$bin/bench/llvmpipe/llvmpipe_compare"; do
   [ -x "$f" ] || { echo "bench.sh: $f is missing (EGL/OpenGL dev files? scripts/install-deps.sh)" >&2; exit 1; }
 done
 [ -f "$model" ] || { echo "bench.sh: $model is missing (assimp-utils / libassimp test models)" >&2; exit 1; }
+for tool in valgrind callgrind_annotate; do
+  command -v "$tool" >/dev/null || { echo "bench.sh: $tool is missing (scripts/install-deps.sh installs valgrind)" >&2; exit 1; }
+done
 
 echo "== 2. cavern against llvmpipe ($threads threads)"
 echo "-- 2a. glibc malloc as is"
@@ -77,40 +80,46 @@ awk -F, -v OFS=, '
   FILENAME == ARGV[1] {
     s = $1; order[++n] = s
     views[s] = get(ARGV[1], "views"); px[s] = get(ARGV[1], "pixels_per_frame"); tri[s] = get(ARGV[1], "triangles_per_frame")
-    cmed[s] = get(ARGV[1], "cavern_ms_median"); cbest[s] = get(ARGV[1], "cavern_ms_best")
+    cmed[s] = get(ARGV[1], "cavern_ms_median"); cbest[s] = get(ARGV[1], "cavern_ms_best"); ccpu[s] = get(ARGV[1], "cavern_cpu_ms_median")
+    dcpu[s] = get(ARGV[1], "llvmpipe_cpu_ms_median")
     dmed[s] = get(ARGV[1], "llvmpipe_ms_median"); dbest[s] = get(ARGV[1], "llvmpipe_ms_best")
     cov[s] = get(ARGV[1], "coverage_agree"); dep[s] = get(ARGV[1], "depth_agree"); thr = get(ARGV[1], "threads")
     next
   }
-  { s = $1; tmed[s] = get(ARGV[2], "llvmpipe_ms_median"); tbest[s] = get(ARGV[2], "llvmpipe_ms_best") }
+  { s = $1; tmed[s] = get(ARGV[2], "llvmpipe_ms_median"); tbest[s] = get(ARGV[2], "llvmpipe_ms_best"); tcpu[s] = get(ARGV[2], "llvmpipe_cpu_ms_median") }
   END {
     print "scene,views,pixels_per_frame,triangles_per_frame,threads,cavern_ms_median,cavern_ms_best," \
           "llvmpipe_default_ms_median,llvmpipe_default_ms_best,llvmpipe_tuned_ms_median,llvmpipe_tuned_ms_best," \
           "llvmpipe_faster_malloc,llvmpipe_ms_median,llvmpipe_ms_best,cavern_mtri_s,cavern_mpix_s,llvmpipe_mtri_s," \
-          "llvmpipe_mpix_s,ratio_llvmpipe_over_cavern,coverage_agree,depth_agree,goal_3x_at_99.5pct"
+          "llvmpipe_mpix_s,ratio_llvmpipe_over_cavern,coverage_agree,depth_agree,goal_3x_at_99.5pct," \
+          "cavern_cpu_ms_median,llvmpipe_cpu_ms_median,cpu_ratio_llvmpipe_over_cavern"
     for (k = 1; k <= n; ++k) {
       s = order[k]
-      best = "default"; lmed = dmed[s]; lbest = dbest[s]
-      if ((s in tmed) && tmed[s] != "" && (lmed == "" || tmed[s] + 0 < lmed + 0)) { best = "tuned"; lmed = tmed[s]; lbest = tbest[s] }
+      best = "default"; lmed = dmed[s]; lbest = dbest[s]; lcpu = dcpu[s]
+      if ((s in tmed) && tmed[s] != "" && (lmed == "" || tmed[s] + 0 < lmed + 0)) { best = "tuned"; lmed = tmed[s]; lbest = tbest[s]; lcpu = tcpu[s] }
+      cpuratio = (ccpu[s] > 0 && lcpu != "") ? sprintf("%.3f", lcpu / ccpu[s]) : ""
       if (lbest == "" || ((s in tbest) && tbest[s] != "" && tbest[s] + 0 < lbest + 0)) lbest = tbest[s]
       ratio = (cmed[s] > 0 && lmed != "") ? sprintf("%.3f", lmed / cmed[s]) : ""
       goal = (ratio != "" && ratio + 0 >= 3 && dep[s] + 0 >= 0.995) ? "yes" : "no"
       cmt = cmed[s] > 0 ? tri[s] / (cmed[s] * 1e3) : 0; cmp = cmed[s] > 0 ? px[s] / (cmed[s] * 1e3) : 0
       lmt = lmed > 0 ? tri[s] / (lmed * 1e3) : 0; lmp = lmed > 0 ? px[s] / (lmed * 1e3) : 0
-      printf "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%.3f,%.3f,%.3f,%.3f,%s,%s,%s,%s\n", s, views[s], px[s], tri[s], thr,
-             cmed[s], cbest[s], dmed[s], dbest[s], tmed[s], tbest[s], best, lmed, lbest, cmt, cmp, lmt, lmp, ratio, cov[s], dep[s], goal
+      printf "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%.3f,%.3f,%.3f,%.3f,%s,%s,%s,%s,%s,%s,%s\n", s, views[s], px[s], tri[s], thr,
+             cmed[s], cbest[s], dmed[s], dbest[s], tmed[s], tbest[s], best, lmed, lbest, cmt, cmp, lmt, lmp, ratio, cov[s], dep[s], goal,
+             ccpu[s], lcpu, cpuratio
     }
   }' "$out/compare_default_malloc.csv" "$out/compare_tuned_malloc.csv" > "$out/compare.csv"
 
 comparison_table() {
   awk -F, 'NR == 1 { next }
-    { if (!h++) printf "%-12s %10s %10s | %10s %10s %7s | %9s | %9s %9s | %s\n", "scene", "tris/frame", "cavern ms", "llvmpipe", "(default)", "malloc",
-                        "lp/cavern", "coverage", "cov+depth", "goal (>=3x, >=99.5%)"
-      printf "%-12s %10s %10.2f | %10.2f %10.2f %7s | %9s | %8.3f%% %8.3f%% | %s\n", $1, $4, $6, $13, $8, $12, $19, 100 * $20, 100 * $21, $22 }' \
+    { if (!h++) printf "%-12s %10s %10s | %10s %10s %7s | %9s | %8s %8s %8s | %9s %9s | %s\n", "scene", "tris/frame", "cavern ms",
+                        "llvmpipe", "(default)", "malloc", "lp/cavern", "cav cpu", "lp cpu", "cpu lp/c", "coverage", "cov+depth",
+                        "goal (>=3x, >=99.5%)"
+      printf "%-12s %10s %10.2f | %10.2f %10.2f %7s | %9s | %8.1f %8.1f %8s | %8.3f%% %8.3f%% | %s\n", $1, $4, $6, $13, $8, $12, $19,
+             $23, $24, $25, 100 * $20, 100 * $21, $22 }' \
     "$out/compare.csv"
 }
 echo
-echo "-- cavern (as is) against the faster llvmpipe run (medians over the timed frames)"
+echo "-- cavern (as is) against the faster llvmpipe run (medians over the timed frames; cpu: process CPU ms per frame)"
 comparison_table
 
 echo

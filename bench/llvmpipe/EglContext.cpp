@@ -41,6 +41,17 @@ EglContext::EglContext(int threads) {
   EGLint major = 0, minor = 0;
   if (!eglInitialize(display, &major, &minor)) throw std::runtime_error(eglErrorText("eglInitialize failed"));
   mDisplay = display;
+  try {
+    createContext();
+  } catch (...) {
+    eglTerminate(display);
+    mDisplay = nullptr;
+    throw;
+  }
+}
+
+void EglContext::createContext() {
+  EGLDisplay display = mDisplay;
   const char* displayExtensions = eglQueryString(display, EGL_EXTENSIONS);
   const std::string dext = displayExtensions ? displayExtensions : "";
   if (dext.find("EGL_KHR_surfaceless_context") == std::string::npos ||
@@ -51,9 +62,12 @@ EglContext::EglContext(int threads) {
                                EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
   if (context == EGL_NO_CONTEXT) throw std::runtime_error(eglErrorText("eglCreateContext(GL 4.5 core) failed"));
+  if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
+    const std::string what = eglErrorText("eglMakeCurrent(surfaceless) failed");
+    eglDestroyContext(display, context);
+    throw std::runtime_error(what);
+  }
   mContext = context;
-  if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
-    throw std::runtime_error(eglErrorText("eglMakeCurrent(surfaceless) failed"));
   const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
   mRenderer = renderer ? renderer : "";

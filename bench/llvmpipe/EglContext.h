@@ -21,6 +21,8 @@ public:
   bool isLlvmpipe() const noexcept { return mRenderer.find("llvmpipe") != std::string::npos; }
 
 private:
+  void createContext();  // on the initialized mDisplay: context, made current, strings read
+
   void* mDisplay = nullptr;  // EGLDisplay
   void* mContext = nullptr;  // EGLContext
   std::string mRenderer, mVersion;

@@ -26,6 +26,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -67,7 +68,8 @@ struct Options {
 void usage(FILE* to) {
   std::fprintf(to,
                "usage: llvmpipe_compare [--csv PATH] [--threads N] [--frames N] [--warmup N] [--scene LIST]\n"
-               "                        [--renderer both|cavern|llvmpipe] [--model GLB] [--display JSON] [--quick]\n"
+               "                        [--renderer both|cavern|llvmpipe] [--model GLB] [--display JSON] [--dump DIR]\n"
+               "                        [--quick]\n"
                "  --threads N   cavern rasterizer / frame renderer threads and LP_NUM_THREADS (default 2)\n"
                "  --frames N    timed frames per scene after warm-up (default 20; --quick: 5)\n"
                "  --warmup N    untimed frames first (default 3; --quick: 1)\n"
@@ -194,18 +196,23 @@ Result runSingleView(const std::string& name, const Scene& scene, const ViewSpec
   view.writeIds = false;  // GL writes colour and depth only
 
   raster::Target target;
-  if (o.runCavern) {
-    r.cavern = timeFrames(o.warmup, o.frames, [&] {
+  std::vector<std::function<void()>> renderers;
+  if (o.runCavern)
+    renderers.push_back([&] {
       r.cavernStats = raster::Stats{};
       rasterizer.render(view, draws, target, &r.cavernStats);
     });
-  }
   if (gl) {
     gl->upload(draws);
-    r.gl = timeFrames(o.warmup, o.frames, [&] {
+    renderers.push_back([&] {
       gl->drawView(glTarget, view, draws);
       gl->finish();
     });
+  }
+  std::vector<FrameTimes> times = timeInterleaved(o.warmup, o.frames, renderers);
+  if (o.runCavern) r.cavern = times.front();
+  if (gl) {
+    r.gl = times.back();
     if (o.runCavern) {
       raster::Target glImage;
       gl->readBack(glTarget, glImage);
@@ -249,14 +256,15 @@ Result runCave(const Scene& scene, const DisplayConfig& display, const Options& 
     }
 
   Frame frame;
+  std::optional<FrameRenderer> renderer;
+  std::vector<std::function<void()>> renderers;
   if (o.runCavern) {
-    FrameRenderer renderer(display, scene, FrameRendererOptions{o.threads});
-    r.cavern = timeFrames(o.warmup, o.frames, [&] { renderer.render(head, frame); });
-    for (const WallEyeView& v : frame.views) addStats(r.cavernStats, v.stats);
+    renderer.emplace(display, scene, FrameRendererOptions{o.threads});
+    renderers.push_back([&] { renderer->render(head, frame); });
   }
   if (gl) {
     // What a GL CAVE renderer does per frame: per wall and eye, the view, its draws, its target.
-    r.gl = timeFrames(o.warmup, o.frames, [&] {
+    renderers.push_back([&] {
       size_t k = 0;
       for (const WallConfig& w : display.walls) {
         const Screen screen = display.screenInRoom(w, head);
@@ -272,6 +280,14 @@ Result runCave(const Scene& scene, const DisplayConfig& display, const Options& 
       }
       gl->finish();
     });
+  }
+  std::vector<FrameTimes> times = timeInterleaved(o.warmup, o.frames, renderers);
+  if (o.runCavern) {
+    r.cavern = times.front();
+    for (const WallEyeView& v : frame.views) addStats(r.cavernStats, v.stats);
+  }
+  if (gl) {
+    r.gl = times.back();
     if (o.runCavern) {
       Agreement a;
       raster::Target glImage;
@@ -308,9 +324,9 @@ std::string fixed(double v, int digits) {
 }
 
 void printTable(const std::vector<Result>& results) {
-  std::printf("\n%-12s %5s %9s %10s | %17s %17s | %8s %8s | %8s %8s | %7s | %7s %8s %8s %8s\n", "scene", "views", "Mpx/frame",
-              "tris/frame", "cavern ms med/best", "llvmpipe med/best", "cav Mt/s", "cav Mp/s", "lp Mt/s", "lp Mp/s",
-              "lp/cav", "covered", "coverage", "cov+dep", "colour");
+  std::printf("\n%-12s %5s %9s %10s | %17s %17s | %7s %7s | %8s %8s | %8s %8s | %7s | %7s %8s %8s %8s\n", "scene", "views",
+              "Mpx/frame", "tris/frame", "cavern ms med/best", "llvmpipe med/best", "cav cpu", "lp cpu", "cav Mt/s", "cav Mp/s",
+              "lp Mt/s", "lp Mp/s", "lp/cav", "covered", "coverage", "cov+dep", "colour");
   for (const Result& r : results) {
     auto times = [](const std::optional<FrameTimes>& t) {
       return t ? fixed(t->median, 2) + " / " + fixed(t->best, 2) : std::string("-");
@@ -320,14 +336,17 @@ void printTable(const std::vector<Result>& results) {
     auto pct = [&](double v) { return r.agreement ? fixed(100.0 * v, 3) + "%" : std::string("-"); };
     const std::string covered =
         r.agreement && r.agreement->pixels ? fixed(100.0 * r.agreement->bothCovered / r.agreement->pixels, 1) + "%" : "-";
-    std::printf("%-12s %5d %9.3f %10llu | %17s %17s | %8s %8s | %8s %8s | %7s | %7s %8s %8s %8s\n", r.scene.c_str(), r.views,
-                r.pixels / 1e6, static_cast<unsigned long long>(r.triangles), times(r.cavern).c_str(), times(r.gl).c_str(),
+    auto cpu = [](const std::optional<FrameTimes>& t) { return t ? fixed(t->cpuMedian, 1) : std::string("-"); };
+    std::printf("%-12s %5d %9.3f %10llu | %17s %17s | %7s %7s | %8s %8s | %8s %8s | %7s | %7s %8s %8s %8s\n", r.scene.c_str(),
+                r.views, r.pixels / 1e6, static_cast<unsigned long long>(r.triangles), times(r.cavern).c_str(),
+                times(r.gl).c_str(), cpu(r.cavern).c_str(), cpu(r.gl).c_str(),
                 rate(r.cavern, r.triangles).c_str(), rate(r.cavern, r.pixels).c_str(), rate(r.gl, r.triangles).c_str(),
                 rate(r.gl, r.pixels).c_str(), ratio.c_str(), covered.c_str(), pct(r.agreement ? r.agreement->coverageShare() : 0).c_str(),
                 pct(r.agreement ? r.agreement->depthShare() : 0).c_str(),
                 pct(r.agreement ? r.agreement->colourShare() : 0).c_str());
   }
-  std::printf("(Mt/s = triangles submitted / median time; Mp/s = viewport pixels / median time; lp/cav = llvmpipe median / "
+  std::printf("(ms: wall clock, frames of the two renderers interleaved; cpu: median process CPU ms per frame, all threads;\n"
+              " Mt/s = triangles submitted / median time; Mp/s = viewport pixels / median time; lp/cav = llvmpipe median / "
               "cavern median;\n coverage = both background or both covered; cov+dep = and depth within %g relative; "
               "colour = of pixels both covered, RGB within %d codes)\n",
               DEPTH_REL_TOL, COLOUR_TOL);
@@ -339,8 +358,8 @@ void writeCsv(const std::string& path, const std::vector<Result>& results, const
   if (!f) throw std::runtime_error("cannot write " + path);
   f << "scene,views,width,height,pixels_per_frame,triangles_per_frame,threads,frames,malloc,gl_renderer,"
        "cavern_ms_median,cavern_ms_best,cavern_mtri_s,cavern_mpix_s,cavern_front_ms,cavern_raster_ms,cavern_resolve_ms,"
-       "cavern_triangles_rasterized,cavern_fragments_shaded,"
-       "llvmpipe_ms_median,llvmpipe_ms_best,llvmpipe_mtri_s,llvmpipe_mpix_s,ratio_llvmpipe_over_cavern,"
+       "cavern_triangles_rasterized,cavern_fragments_shaded,cavern_cpu_ms_median,"
+       "llvmpipe_ms_median,llvmpipe_ms_best,llvmpipe_mtri_s,llvmpipe_mpix_s,llvmpipe_cpu_ms_median,ratio_llvmpipe_over_cavern,"
        "coverage_agree,depth_agree,colour_agree,depth_rel_tol,pixels_both_covered,pixels_only_cavern,pixels_only_llvmpipe,"
        "pixels_depth_differs,max_rel_depth_diff_agreeing\n";
   for (const Result& r : results) {
@@ -350,14 +369,15 @@ void writeCsv(const std::string& path, const std::vector<Result>& results, const
       f << fixed(r.cavern->median, 3) << "," << fixed(r.cavern->best, 3) << "," << fixed(mega(r.triangles, r.cavern->median), 3)
         << "," << fixed(mega(r.pixels, r.cavern->median), 3) << "," << fixed(r.cavernStats.nsFrontEnd / 1e6, 3) << ","
         << fixed(r.cavernStats.nsRaster / 1e6, 3) << "," << fixed(r.cavernStats.nsResolve / 1e6, 3) << ","
-        << r.cavernStats.trianglesRasterized << "," << r.cavernStats.fragmentsShaded << ",";
+        << r.cavernStats.trianglesRasterized << "," << r.cavernStats.fragmentsShaded << "," << fixed(r.cavern->cpuMedian, 3)
+        << ",";
     else
-      f << ",,,,,,,,,";
+      f << ",,,,,,,,,,";
     if (r.gl)
       f << fixed(r.gl->median, 3) << "," << fixed(r.gl->best, 3) << "," << fixed(mega(r.triangles, r.gl->median), 3) << ","
-        << fixed(mega(r.pixels, r.gl->median), 3) << ",";
+        << fixed(mega(r.pixels, r.gl->median), 3) << "," << fixed(r.gl->cpuMedian, 3) << ",";
     else
-      f << ",,,,";
+      f << ",,,,,";
     f << (r.cavern && r.gl && r.cavern->median > 0 ? fixed(r.gl->median / r.cavern->median, 4) : "") << ",";
     if (r.agreement)
       f << fixed(r.agreement->coverageShare(), 6) << "," << fixed(r.agreement->depthShare(), 6) << ","
@@ -374,7 +394,15 @@ void writeCsv(const std::string& path, const std::vector<Result>& results, const
   }
 }
 
+const char* const SCENES[] = {"engine", "tori-10k", "tori-100k", "tori-1m", "fill-32", "cave-engine"};
+
 int run(const Options& o) {
+  bool any = false;
+  for (const char* name : SCENES) any |= wanted(o, name);
+  if (!any) {
+    std::fprintf(stderr, "llvmpipe_compare: --scene matched no scene\n");
+    return 2;
+  }
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   const std::string mallocMode = tunables && std::strstr(tunables, "mmap_threshold") ? "tuned" : "default";
 
@@ -423,10 +451,6 @@ int run(const Options& o) {
   if (wanted(o, "fill-32")) done(runSingleView("fill-32", overdrawQuads(spec, 32), spec, o, rasterizer, gl.get(), singleTarget));
   if (wanted(o, "cave-engine") && engine) done(runCave(*engine, display, o, gl.get()));
 
-  if (results.empty()) {
-    std::fprintf(stderr, "llvmpipe_compare: --scene matched no scene\n");
-    return 2;
-  }
   printTable(results);
   if (!o.csv.empty()) {
     writeCsv(o.csv, results, o, renderer, mallocMode);
