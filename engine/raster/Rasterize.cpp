@@ -6,6 +6,7 @@
 
 #include "Simd.h"
 #include "Srgb.h"
+#include "SrgbSimd.h"
 #include "TextureSampler.h"
 
 namespace cavern::raster {
@@ -17,8 +18,8 @@ using simd::vi8;
 using simd::vu8;
 
 TileBuffers::TileBuffers()
-    : depth(size_t(MAX_SAMPLES) * TILE_PIXELS), colour(size_t(MAX_SAMPLES) * TILE_PIXELS),
-      id(TILE_PIXELS), count(size_t(MAX_SAMPLES) * TILE_PIXELS) {}
+    : depth(size_t(MAX_SAMPLES) * TILE_PIXELS + simd::LANES), colour(size_t(MAX_SAMPLES) * TILE_PIXELS + simd::LANES),
+      id(TILE_PIXELS + simd::LANES), count(size_t(MAX_SAMPLES) * TILE_PIXELS + simd::LANES) {}
 
 namespace {
 
@@ -34,6 +35,8 @@ struct TriangleInTile {
   int32_t sampleOffset[3][MAX_SAMPLES];  // edge change from the centre to sample s (fits: |.| < 2^31)
   float depthOffset[MAX_SAMPLES];        // depth change from the centre to sample s
   float qDx[3], depthDx;
+  float qTile[3], qTileDy[3];  // q_k at the tile origin pixel centre (from double) and d/dy
+  float zTile, zTileDy;        // depth likewise
   // Texture derivative constants: N = sum q_k u_k is linear, du/dx = (dN/dx - u dD/dx) / D.
   float nuDx = 0, nuDy = 0, nvDx = 0, nvDy = 0, dDx = 0, dDy = 0;
 };
@@ -60,10 +63,6 @@ vi8 coverage32(const TriangleInTile& c, const int64_t e[3], int s, vi8 valid) no
   return ((e0 | e1 | e2) >= 0) & valid;
 }
 
-uint32_t packLane(const vf8 rgba[4], int j) noexcept {
-  return packSrgba8(Vec4f(rgba[0][j], rgba[1][j], rgba[2][j], rgba[3][j]));
-}
-
 // Shades the pixels (bx + j, y) for the lanes in `active`; returns linear RGBA and, when the
 // surface is wanted, eye position / normal / uv.
 struct Shaded {
@@ -71,16 +70,13 @@ struct Shaded {
   vf8 position[3], normal[3], uv[2];
 };
 
-void shadeRow(const TriangleInTile& c, int bx, int y, uint32_t active, Shaded& out) noexcept {
+// fx, fy: tile-local pixel coordinates of the lanes (pixel centres relative to the tile's first).
+void shadeLanes(const TriangleInTile& c, vf8 fx, vf8 fy, uint32_t active, Shaded& out) noexcept {
   const TriangleRecord& t = *c.t;
   const DrawState& d = *c.d;
-  const double rx = double(bx - t.originX), ry = double(y - t.originY);
-  const vf8 lane = simd::laneIndex();
   vf8 q[3];
-  for (int k = 0; k < 3; ++k) {
-    const float row = float(t.q[k][0] + t.q[k][1] * rx + t.q[k][2] * ry);
-    q[k] = simd::vmax(splat(row) + lane * splat(c.qDx[k]), splat(0.0f));
-  }
+  for (int k = 0; k < 3; ++k)
+    q[k] = simd::vmax(splat(c.qTile[k]) + fx * splat(c.qDx[k]) + fy * splat(c.qTileDy[k]), splat(0.0f));
   vf8 sum = q[0] + q[1] + q[2];
   const vi8 degenerate = !(sum > splat(0.0f));
   for (int k = 0; k < 3; ++k) q[k] = simd::select(degenerate, splat(1.0f), q[k]);
@@ -163,6 +159,80 @@ uint32_t blendOver(uint32_t dst, const vf8 rgba[4], int j) noexcept {
                           rgba[2][j] * a + db * (1.0f - a), a + da * (1.0f - a)));
 }
 
+// Pixels that passed the depth test, waiting to be shaded eight at a time (small triangles cover
+// one to three pixels per row: shading rows would leave most lanes idle).
+struct FragmentQueue {
+  uint16_t index[simd::LANES];    // tile-local pixel, y * TILE_SIZE + x
+  uint16_t samples[simd::LANES];  // bit s: sample s passed
+  int count = 0;
+};
+
+// Shades the queued pixels and writes colour (and, for alpha-tested draws, depth), id, surface.
+template <int S>
+void flush(const TriangleInTile& c, FragmentQueue& queue, TileContext& tile, float zMin, float zMax) noexcept {
+  const TriangleRecord& t = *c.t;
+  const DrawState& d = *c.d;
+  TileBuffers& buf = *tile.buffers;
+  const int n = queue.count;
+  queue.count = 0;
+  vf8 fx = splat(0.0f), fy = splat(0.0f);
+  for (int j = 0; j < n; ++j) {
+    fx[j] = float(queue.index[j] % TILE_SIZE);
+    fy[j] = float(queue.index[j] / TILE_SIZE);
+  }
+  const uint32_t active = (1u << n) - 1u;
+  Shaded sh;
+  shadeLanes(c, fx, fy, active, sh);
+  uint32_t keep = active;
+  if (c.mask) {
+    keep &= simd::bits(sh.rgba[3] >= splat(d.alphaCutoff));
+    // Alpha-tested fragments write depth only now, once they are known to stay.
+    const vf8 zCentre = splat(c.zTile) + fx * splat(c.depthDx) + fy * splat(c.zTileDy);
+    for (uint32_t m = keep; m; m &= m - 1) {
+      const int j = std::countr_zero(m);
+      for (int s = 0; s < S; ++s)
+        if (queue.samples[j] >> s & 1u) {
+          const float z = zCentre[j] + c.depthOffset[s];
+          buf.depth[size_t(s) * TILE_PIXELS + queue.index[j]] = z < zMin ? zMin : (z > zMax ? zMax : z);
+        }
+    }
+  }
+  tile.fragments += uint64_t(std::popcount(keep));
+  if (c.blend) {
+    for (uint32_t m = keep; m; m &= m - 1) {
+      const int j = std::countr_zero(m);
+      for (int s = 0; s < S; ++s)
+        if (queue.samples[j] >> s & 1u) {
+          uint32_t& p = buf.colour[size_t(s) * TILE_PIXELS + queue.index[j]];
+          p = blendOver(p, sh.rgba, j);
+        }
+    }
+    return;
+  }
+  const vu8 packed = packSrgba8x8(sh.rgba);
+  for (uint32_t m = keep; m; m &= m - 1) {
+    const int j = std::countr_zero(m);
+    const uint32_t samples = queue.samples[j];
+    const size_t i = queue.index[j];
+    if (S == 1) {
+      buf.colour[i] = packed[j];
+    } else {
+      for (int s = 0; s < S; ++s)
+        if (samples >> s & 1u) buf.colour[size_t(s) * TILE_PIXELS + i] = packed[j];
+    }
+    if (samples & 1u) {
+      buf.id[i] = t.primitiveId;
+      if (tile.surface) {
+        const int x = tile.rect.x0 + int(i % TILE_SIZE), y = tile.rect.y0 + int(i / TILE_SIZE);
+        SurfaceSample& out = tile.surface[size_t(y) * size_t(c.view->width) + size_t(x)];
+        out.eyePosition = Vec3f(sh.position[0][j], sh.position[1][j], sh.position[2][j]);
+        out.eyeNormal = Vec3f(sh.normal[0][j], sh.normal[1][j], sh.normal[2][j]);
+        out.uv = Vec2f(sh.uv[0][j], sh.uv[1][j]);
+      }
+    }
+  }
+}
+
 // The body, specialized per sample count so its per-sample arrays live in registers.
 template <int S>
 void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& tile, const PixelRect& r) noexcept {
@@ -189,6 +259,15 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
     c.qDx[k] = float(t.q[k][1]);
   }
   c.depthDx = float(t.depth[1]);
+  {
+    const double tx = double(tile.rect.x0 - t.originX), ty = double(tile.rect.y0 - t.originY);
+    for (int k = 0; k < 3; ++k) {
+      c.qTile[k] = float(t.q[k][0] + t.q[k][1] * tx + t.q[k][2] * ty);
+      c.qTileDy[k] = float(t.q[k][2]);
+    }
+    c.zTile = float(t.depth[0] + t.depth[1] * tx + t.depth[2] * ty);
+    c.zTileDy = float(t.depth[2]);
+  }
   for (int s = 0; s < S; ++s)
     c.depthOffset[s] = float(t.depth[1] * view.sampleX[s] + t.depth[2] * view.sampleY[s]);
   if (c.textured) {
@@ -205,8 +284,76 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
   }
 
   const vf8 laneF = simd::laneIndex();
+  FragmentQueue queue;
   const vi8 laneI = simd::laneIndexi();
   const float zMin = t.depthMin, zMax = t.depthMax;
+  // One row of eight lanes, lane 0 at pixel (bx, y); e: edge values at (bx, y) (advanced by a
+  // row on return). Covered samples are depth-tested and the passing pixels queued.
+  auto row = [&](int y, int bx, int64_t* e, vi8 valid, bool accept, bool fits, bool& allPassed) {
+    const size_t li = size_t(y - tile.rect.y0) * TILE_SIZE + size_t(bx - tile.rect.x0);
+    vi8 cov[S];
+    uint32_t anyCovered = 0;
+    for (int s = 0; s < S; ++s) {
+      cov[s] = accept ? valid : (fits ? coverage32(c, e, s, valid) : coverage64(c, e, s, valid));
+      anyCovered |= simd::bits(cov[s]);
+    }
+    for (int k = 0; k < 3; ++k) e[k] += t.edgeB[k];
+    if (!anyCovered) {
+      allPassed = false;
+      return;
+    }
+    if (c.coverage) {
+      for (int s = 0; s < S; ++s) {
+        uint32_t* p = buf.count.data() + size_t(s) * TILE_PIXELS + li;
+        simd::storeu(p, simd::loadu(p) + (vu8)(cov[s] & 1));
+        tile.fragments += uint64_t(std::popcount(simd::bits(cov[s])));
+      }
+      return;
+    }
+    const float zRow = float(t.depth[0] + t.depth[1] * double(bx - t.originX) + t.depth[2] * double(y - t.originY));
+    const vf8 zCentre = splat(zRow) + laneF * splat(c.depthDx);
+    vi8 pass[S];
+    vf8 z[S];
+    uint32_t passBits[S];
+    uint32_t anyPass = 0;
+    for (int s = 0; s < S; ++s) {
+      z[s] = simd::vmin(simd::vmax(zCentre + splat(c.depthOffset[s]), splat(zMin)), splat(zMax));
+      const vf8 stored = simd::load(buf.depth.data() + size_t(s) * TILE_PIXELS + li);
+      pass[s] = cov[s] & (z[s] > stored);
+      const uint32_t b = simd::bits(pass[s]);
+      passBits[s] = b;
+      anyPass |= b;
+      if (b != 0xFFu) allPassed = false;
+    }
+    if (!anyPass) return;
+    if (!c.blend && !c.mask)
+      for (int s = 0; s < S; ++s) {
+        float* q = buf.depth.data() + size_t(s) * TILE_PIXELS + li;
+        simd::store(q, simd::select(pass[s], z[s], simd::load(q)));
+      }
+    // Queue the passing pixels; shading runs on eight queued pixels at a time.
+    for (uint32_t m = anyPass; m; m &= m - 1) {
+      const int j = std::countr_zero(m);
+      uint32_t samples = 0;
+      for (int s = 0; s < S; ++s) samples |= ((passBits[s] >> j) & 1u) << s;
+      queue.index[queue.count] = uint16_t(li + size_t(j));
+      queue.samples[queue.count] = uint16_t(samples);
+      if (++queue.count == simd::LANES) flush<S>(c, queue, tile, zMin, zMax);
+    }
+  };
+
+  // A small triangle at most eight pixels wide (most of a detailed model) is one lane run per
+  // row across its box: no block set-up, and no row split where it straddles two blocks.
+  if (t.small && r.x1 - r.x0 <= simd::LANES) {
+    int64_t e[3];
+    for (int k = 0; k < 3; ++k)
+      e[k] = t.edgeC[k] + int64_t(r.x0 - t.originX) * t.edgeA[k] + int64_t(r.y0 - t.originY) * t.edgeB[k];
+    const vi8 valid = laneI < splati(r.x1 - r.x0);
+    bool allPassed = false;
+    for (int y = r.y0; y < r.y1; ++y) row(y, r.x0, e, valid, false, true, allPassed);
+    if (queue.count) flush<S>(c, queue, tile, zMin, zMax);
+    return;
+  }
   const int blockX0 = r.x0 - r.x0 % BLOCK_SIZE;
   const int blockY0 = r.y0 - r.y0 % BLOCK_SIZE;
   for (int by = blockY0; by < r.y1; by += BLOCK_SIZE) {
@@ -238,88 +385,12 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
       const bool fullBlock = accept && x0 == bx && x1 == bx + BLOCK_SIZE && y0 == by && y1 == by + BLOCK_SIZE;
       bool allPassed = fullBlock && !c.blend && !c.mask;
 
-      for (int y = y0; y < y1; ++y) {
-        const size_t li = size_t(y - tile.rect.y0) * TILE_SIZE + size_t(bx - tile.rect.x0);
-        vi8 cov[S];
-        uint32_t anyCovered = 0;
-        for (int s = 0; s < S; ++s) {
-          cov[s] = accept ? valid : (fits ? coverage32(c, e, s, valid) : coverage64(c, e, s, valid));
-          anyCovered |= simd::bits(cov[s]);
-        }
-        for (int k = 0; k < 3; ++k) e[k] += t.edgeB[k];
-        if (!anyCovered) {
-          allPassed = false;
-          continue;
-        }
-        if (c.coverage) {
-          for (int s = 0; s < S; ++s) {
-            uint32_t* p = buf.count.data() + size_t(s) * TILE_PIXELS + li;
-            simd::storeu(p, simd::loadu(p) + (vu8)(cov[s] & 1));
-            tile.fragments += uint64_t(std::popcount(simd::bits(cov[s])));
-          }
-          continue;
-        }
-        const float zRow = float(t.depth[0] + t.depth[1] * double(bx - t.originX) + t.depth[2] * double(y - t.originY));
-        const vf8 zCentre = splat(zRow) + laneF * splat(c.depthDx);
-        vi8 pass[S];
-        vf8 z[S];
-        uint32_t anyPass = 0;
-        for (int s = 0; s < S; ++s) {
-          z[s] = simd::vmin(simd::vmax(zCentre + splat(c.depthOffset[s]), splat(zMin)), splat(zMax));
-          const vf8 stored = simd::load(buf.depth.data() + size_t(s) * TILE_PIXELS + li);
-          pass[s] = cov[s] & (z[s] > stored);
-          const uint32_t b = simd::bits(pass[s]);
-          anyPass |= b;
-          if (b != 0xFFu) allPassed = false;
-        }
-        if (!anyPass) continue;
-        Shaded sh;
-        shadeRow(c, bx, y, anyPass, sh);
-        if (c.mask) {
-          const vi8 keep = sh.rgba[3] >= splat(d.alphaCutoff);
-          anyPass &= simd::bits(keep);
-          for (int s = 0; s < S; ++s) pass[s] &= keep;
-          if (!anyPass) continue;
-        }
-        tile.fragments += uint64_t(std::popcount(anyPass));
-        if (c.blend) {
-          for (int s = 0; s < S; ++s) {
-            uint32_t* p = buf.colour.data() + size_t(s) * TILE_PIXELS + li;
-            for (uint32_t m = simd::bits(pass[s]); m; m &= m - 1) {
-              const int j = std::countr_zero(m);
-              p[j] = blendOver(p[j], sh.rgba, j);
-            }
-          }
-          continue;
-        }
-        vu8 packed = vu8{0, 0, 0, 0, 0, 0, 0, 0};
-        for (uint32_t m = anyPass; m; m &= m - 1) {
-          const int j = std::countr_zero(m);
-          packed[j] = packLane(sh.rgba, j);
-        }
-        for (int s = 0; s < S; ++s) {
-          if (!simd::bits(pass[s])) continue;
-          uint32_t* p = buf.colour.data() + size_t(s) * TILE_PIXELS + li;
-          simd::storeu(p, simd::selectu(pass[s], packed, simd::loadu(p)));
-          float* q = buf.depth.data() + size_t(s) * TILE_PIXELS + li;
-          simd::store(q, simd::select(pass[s], z[s], simd::load(q)));
-        }
-        const uint32_t pass0 = simd::bits(pass[0]);
-        for (uint32_t m = pass0; m; m &= m - 1) {
-          const int j = std::countr_zero(m);
-          buf.id[li + size_t(j)] = t.primitiveId;
-          if (tile.surface) {
-            SurfaceSample& out = tile.surface[size_t(y) * size_t(view.width) + size_t(bx + j)];
-            out.eyePosition = Vec3f(sh.position[0][j], sh.position[1][j], sh.position[2][j]);
-            out.eyeNormal = Vec3f(sh.normal[0][j], sh.normal[1][j], sh.normal[2][j]);
-            out.uv = Vec2f(sh.uv[0][j], sh.uv[1][j]);
-          }
-        }
-      }
+      for (int y = y0; y < y1; ++y) row(y, bx, e, valid, accept, fits, allPassed);
       // Every sample of the block now holds a depth >= this triangle's nearest-far bound.
       if (allPassed && zMin > buf.blockMin[block]) buf.blockMin[block] = zMin;
     }
   }
+  if (queue.count) flush<S>(c, queue, tile, zMin, zMax);
 }
 
 }  // namespace

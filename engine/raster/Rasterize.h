@@ -10,7 +10,8 @@
 namespace cavern::raster {
 
 // One worker's tile-local buffers (a tile at a time). Sample s of local pixel i (row-major,
-// TILE_SIZE wide) is at [s * TILE_PIXELS + i].
+// TILE_SIZE wide) is at [s * TILE_PIXELS + i]. Each has LANES elements of slack at the end: a
+// lane run that starts near a row's end reads (and writes back unchanged) past it.
 struct TileBuffers {
   std::vector<float> depth;      // MAX_SAMPLES * TILE_PIXELS, reversed-Z, 0 = empty
   std::vector<uint32_t> colour;  // MAX_SAMPLES * TILE_PIXELS, sRGB-encoded RGBA8

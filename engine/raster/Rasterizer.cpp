@@ -204,9 +204,12 @@ void ViewWork::prepare() {
   constants = makeViewConstants(view);
   clearColour = packSrgba8(view.clearColour);
   const size_t n = size_t(view.width) * size_t(view.height);
-  target.resize(view.width, view.height);
-  if (!view.writeDepth) target.depth.clear();
-  if (!view.writeIds) target.id.clear();
+  // Only the buffers the view asks for (growing a cleared one would zero it every frame).
+  target.width = view.width;
+  target.height = view.height;
+  target.colour.resize(n);
+  if (view.writeDepth) target.depth.resize(n); else target.depth.clear();
+  if (view.writeIds) target.id.resize(n); else target.id.clear();
   if (view.mode == ShadingMode::CoverageCount)
     target.count.resize(n * size_t(constants.samples));
   else
@@ -337,6 +340,17 @@ public:
     const uint32_t primitiveId = mDraw.firstPrimitiveId + index;
     const uint32_t clipPlanes = (a.outcode | b.outcode | c.outcode) & OUT_CLIP_MASK;
     if (!clipPlanes) {
+      // Facing and zero area from the snapped positions first: back faces (half the triangles
+      // of a closed mesh) are dropped before anything else is gathered.
+      const int64_t area = (int64_t(b.sx) - a.sx) * (int64_t(c.sy) - a.sy) - (int64_t(c.sx) - a.sx) * (int64_t(b.sy) - a.sy);
+      if (area == 0) {
+        ++mStats.trianglesDegenerate;
+        return;
+      }
+      if (mSingleSided && (area > 0 ? 1 : -1) != mFrontSign) {
+        ++mStats.trianglesBackfacing;
+        return;
+      }
       float va[3][VARYING_COUNT];
       const TransformedVertex* in[3] = {&a, &b, &c};
       SetupVertex sv[3];

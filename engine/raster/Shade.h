@@ -39,7 +39,73 @@ Vec4f shadeFragment(const ShadeContext& context, const Vec3f& eyePosition, const
 
 // lightSurface for eight pixels at once; the specular power uses simd::powUnit (relative error
 // below 1e-5, far under one 8-bit step). base and out are r, g, b, a.
-void lightSurface8(const ShadeContext& context, const simd::vf8 base[4], const simd::vf8 eyePosition[3],
-                   const simd::vf8 unitNormal[3], simd::vf8 out[4]) noexcept;
+// (Inline: it runs in the per-pixel loop, whose vectors must stay in registers.)
+inline void lightSurface8(const ShadeContext& context, const simd::vf8 base[4], const simd::vf8 eyePosition[3],
+                          const simd::vf8 unitNormal[3], simd::vf8 out[4]) noexcept;
+
+namespace shade_detail {
+
+using simd::splat;
+using simd::vf8;
+using simd::vi8;
+
+inline void addLight8(const vf8 n[3], const vf8 v[3], const vf8 l[3], const vf8 radiance[3], const vf8 base[3],
+               const ShadeContext& s, vf8 rgb[3]) noexcept {
+  const vf8 nDotL = n[0] * l[0] + n[1] * l[1] + n[2] * l[2];
+  const vi8 lit = nDotL > splat(0.0f);
+  if (!simd::bits(lit)) return;
+  vf8 spec = splat(0.0f);
+  if (s.specular != 0.0f) {
+    const vf8 h[3] = {l[0] + v[0], l[1] + v[1], l[2] + v[2]};
+    const vf8 hLen = simd::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    const vi8 hOk = hLen > splat(0.0f);
+    const vf8 nDotH = (n[0] * h[0] + n[1] * h[1] + n[2] * h[2]) / simd::select(hOk, hLen, splat(1.0f));
+    spec = simd::select(hOk, splat(s.specular) * simd::powUnit(simd::vmin(nDotH, splat(1.0f)), s.shininess),
+                        splat(0.0f));
+  }
+  for (int c = 0; c < 3; ++c)
+    rgb[c] += simd::select(lit, radiance[c] * (base[c] * nDotL + spec), splat(0.0f));
+}
+
+}  // namespace shade_detail
+
+inline void lightSurface8(const ShadeContext& s, const simd::vf8 base[4], const simd::vf8 p[3],
+                          const simd::vf8 n[3], simd::vf8 out[4]) noexcept {
+  using simd::splat;
+  using simd::vf8;
+  using simd::vi8;
+  out[3] = base[3];
+  if (s.unlit) {
+    for (int c = 0; c < 3; ++c) out[c] = base[c];
+    return;
+  }
+  vf8 rgb[3] = {base[0] * splat(s.ambient.x), base[1] * splat(s.ambient.y), base[2] * splat(s.ambient.z)};
+  const vf8 pLen = simd::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+  const vi8 pOk = pLen > splat(0.0f);
+  const vf8 invP = splat(-1.0f) / simd::select(pOk, pLen, splat(1.0f));
+  const vf8 v[3] = {simd::select(pOk, p[0] * invP, splat(0.0f)), simd::select(pOk, p[1] * invP, splat(0.0f)),
+                    simd::select(pOk, p[2] * invP, splat(1.0f))};
+  if (s.hasDirectional) {
+    const vf8 l[3] = {splat(s.directionalTowards.x), splat(s.directionalTowards.y), splat(s.directionalTowards.z)};
+    const vf8 radiance[3] = {splat(s.directionalColour.x), splat(s.directionalColour.y),
+                             splat(s.directionalColour.z)};
+    shade_detail::addLight8(n, v, l, radiance, base, s, rgb);
+  }
+  if (s.hasPoint) {
+    const vf8 toLight[3] = {splat(s.pointPosition.x) - p[0], splat(s.pointPosition.y) - p[1],
+                            splat(s.pointPosition.z) - p[2]};
+    const vf8 d2 = toLight[0] * toLight[0] + toLight[1] * toLight[1] + toLight[2] * toLight[2];
+    const vi8 ok = d2 > splat(0.0f);
+    const vf8 safeD2 = simd::select(ok, d2, splat(1.0f));
+    const vf8 invD = splat(1.0f) / simd::sqrt(safeD2);
+    const vf8 l[3] = {toLight[0] * invD, toLight[1] * invD, toLight[2] * invD};
+    const vf8 atten = simd::select(ok, splat(1.0f) / safeD2, splat(0.0f));
+    const vf8 radiance[3] = {splat(s.pointColour.x) * atten, splat(s.pointColour.y) * atten,
+                             splat(s.pointColour.z) * atten};
+    shade_detail::addLight8(n, v, l, radiance, base, s, rgb);
+  }
+  for (int c = 0; c < 3; ++c) out[c] = rgb[c];
+}
+
 
 }  // namespace cavern::raster

@@ -1,9 +1,14 @@
 // Linear-light to sRGB 8-bit encoding: the exact sRGB curve, rounded to the nearest code.
 #include "Srgb.h"
+#include "SrgbSimd.h"
 
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstring>
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 namespace cavern::raster {
 
@@ -33,18 +38,18 @@ constexpr uint32_t LOWEST_BITS = 114u << 23;  // 2^-13
 constexpr uint32_t ONE_BITS = 127u << 23;     // 1.0f
 constexpr size_t GUESS_COUNT = (ONE_BITS - LOWEST_BITS) >> (23 - MANTISSA_BITS);
 
-std::array<uint8_t, GUESS_COUNT> makeGuesses() {
-  std::array<uint8_t, GUESS_COUNT> g{};
+std::array<int32_t, GUESS_COUNT> makeGuesses() {
+  std::array<int32_t, GUESS_COUNT> g{};
   for (size_t i = 0; i < GUESS_COUNT; ++i) {
     const float lower = std::bit_cast<float>(LOWEST_BITS + (uint32_t(i) << (23 - MANTISSA_BITS)));
     int code = 0;
     while (THRESHOLDS[size_t(code)] <= lower) ++code;
-    g[i] = uint8_t(code);
+    g[i] = code;
   }
   return g;
 }
 
-const std::array<uint8_t, GUESS_COUNT> GUESSES = makeGuesses();
+const std::array<int32_t, GUESS_COUNT> GUESSES = makeGuesses();
 
 }  // namespace
 
@@ -62,6 +67,44 @@ uint32_t packSrgba8(const Vec4f& c) noexcept {
   const uint32_t alpha = uint32_t(a * 255.0f + 0.5f);
   return uint32_t(encodeSrgb8(c.r)) | uint32_t(encodeSrgb8(c.g)) << 8 |
          uint32_t(encodeSrgb8(c.b)) << 16 | alpha << 24;
+}
+
+namespace {
+
+using simd::splat;
+using simd::splati;
+using simd::vf8;
+using simd::vi8;
+using simd::vu8;
+
+vi8 encode8(vf8 x) noexcept {
+  vi8 bitsX;
+  std::memcpy(&bitsX, &x, sizeof bitsX);
+  const vi8 inRange = (x >= splat(std::bit_cast<float>(LOWEST_BITS))) & (x < splat(1.0f));
+  const vi8 raw = (bitsX - int32_t(LOWEST_BITS)) >> (23 - MANTISSA_BITS);
+  const vi8 index = inRange ? raw : splati(0);
+  vi8 guess;
+  vf8 threshold;
+#if defined(__AVX2__)
+  guess = (vi8)_mm256_i32gather_epi32(GUESSES.data(), (__m256i)index, 4);
+  threshold = (vf8)_mm256_i32gather_ps(THRESHOLDS.data(), (__m256i)guess, 4);
+#else
+  for (int j = 0; j < simd::LANES; ++j) {
+    guess[j] = GUESSES[size_t(index[j])];
+    threshold[j] = THRESHOLDS[size_t(guess[j])];
+  }
+#endif
+  const vi8 code = guess + ((x >= threshold) & 1);
+  return inRange ? code : ((x >= splat(1.0f)) & 255);
+}
+
+}  // namespace
+
+vu8 packSrgba8x8(const vf8 rgba[4]) noexcept {
+  const vf8 a = simd::vmin(simd::vmax(rgba[3], splat(0.0f)), splat(1.0f));
+  // NaN alpha: vmax(NaN, 0) keeps 0 (the comparison fails), like the scalar clamp.
+  const vi8 alpha = __builtin_convertvector(a * splat(255.0f) + splat(0.5f), vi8);
+  return (vu8)(encode8(rgba[0]) | (encode8(rgba[1]) << 8) | (encode8(rgba[2]) << 16) | (alpha << 24));
 }
 
 }  // namespace cavern::raster
