@@ -13,7 +13,8 @@ if(NOT (OpenGL_EGL_FOUND AND OpenGL_OpenGL_FOUND))
 endif()
 
 add_executable(llvmpipe_compare
-  llvmpipe_compare.cpp BenchScenes.cpp EglContext.cpp GlSceneRenderer.cpp Agreement.cpp FrameTiming.cpp)
+  llvmpipe_compare.cpp BenchScenes.cpp EglContext.cpp GlSceneRenderer.cpp Agreement.cpp FrameTiming.cpp
+  WholeSceneDraws.cpp)
 target_link_libraries(llvmpipe_compare PRIVATE cavern_frame cavern_scene cavern_display cavern_raster
   cavern_options OpenGL::EGL OpenGL::OpenGL)
 target_compile_definitions(llvmpipe_compare PRIVATE CAVERN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -123,13 +124,28 @@ struct GlSceneRenderer::State {
   GLint clipFromModel = -1, eyeFromModel = -1, eyeNormalFromModel = -1, baseColour = -1, specular = -1,
         shininess = -1, unlit = -1, ambient = -1, hasDirectional = -1, directionalTowards = -1,
         directionalColour = -1, hasPoint = -1, pointPosition = -1, pointColour = -1;
-  std::unordered_map<const float*, Mesh> meshes;  // keyed by DrawItem::positions
+  // A mesh is its arrays and counts (two draws of one positions array with different index
+  // ranges, e.g. clusters, are two meshes).
+  struct Key {
+    const float* positions;
+    const uint32_t* indices;
+    uint32_t vertexCount, triangleCount;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const noexcept {
+      return std::hash<const void*>()(k.positions) ^ (std::hash<const void*>()(k.indices) * 31u) ^
+             (size_t(k.vertexCount) << 20) ^ size_t(k.triangleCount);
+    }
+  };
+  std::unordered_map<Key, Mesh, KeyHash> meshes;
   std::vector<Target> targets;
   std::vector<uint32_t> rowColour;
   std::vector<float> rowDepth;
 
   const Mesh& mesh(const raster::DrawItem& d) {
-    auto it = meshes.find(d.positions);
+    const Key key{d.positions, d.indices, d.vertexCount, d.triangleCount};
+    auto it = meshes.find(key);
     if (it != meshes.end()) return it->second;
     Mesh m;
     glCreateVertexArrays(1, &m.vao);
@@ -151,7 +167,7 @@ struct GlSceneRenderer::State {
     glNamedBufferStorage(m.indices, GLsizeiptr(d.triangleCount) * 3 * sizeof(uint32_t), d.indices, 0);
     glVertexArrayElementBuffer(m.vao, m.indices);
     checkGl("mesh upload");
-    return meshes.emplace(d.positions, m).first->second;
+    return meshes.emplace(key, m).first->second;
   }
 };
 

@@ -14,9 +14,9 @@ namespace cavern::bench {
 // front faces, clockwise for mirrored draws, no culling for double-sided materials, per-pixel
 // Lambert + Blinn-Phong with the view's ambient, directional and point light (engine/raster/
 // Shade.cpp's formula), linear shading encoded to sRGB by an SRGB8_ALPHA8 target (8-bit RGBA as
-// cavern's, read back as the stored codes). Meshes are uploaded once (one VAO, VBOs and
-// IBO per distinct positions array) and drawn per DrawItem with per-draw uniforms. Textures,
-// alpha modes and shading-model overrides are not reproduced (the bench scenes use none).
+// cavern's, read back as the stored codes). Meshes are uploaded once (one VAO, VBOs and IBO per
+// distinct positions + indices arrays and counts) and drawn per DrawItem with per-draw uniforms.
+// Textures, alpha modes and shading-model overrides are not reproduced (the bench scenes use none).
 // Needs a current GL 4.5 core context; throws std::runtime_error when a shader, a target or a
 // GL call fails.
 class GlSceneRenderer {
@@ -38,8 +38,8 @@ public:
   // Reads colour (packed like cavern: R in the low byte) and depth (n/w, 0 = background) into
   // out, rows flipped so that row 0 is the top (GL's row 0 is the bottom).
   void readBack(int target, raster::Target& out);
-  // Deletes every uploaded mesh (meshes are keyed by their positions array: call this before
-  // the arrays of a scene are freed, so a later scene's arrays at the same address upload anew).
+  // Deletes every uploaded mesh (meshes are keyed by their array addresses: call this before the
+  // arrays of a scene are freed, so a later scene's arrays at the same address upload anew).
   void releaseMeshes();
 
 private:

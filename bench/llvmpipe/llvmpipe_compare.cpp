@@ -15,10 +15,13 @@
 //   cave-engine  cave4.json, stereo, 8 views (six 1024x768, two 1024x1024), 2CylinderEngine at
 //                the default fit, the config's default head: cavern's FrameRenderer against GL
 //                looping over the same 8 ViewSpecs (one glFinish per frame)
-// The single view is 1280x1024, off axis (BenchScenes.h). A frame is timed from the first draw
-// call to the finished image (cavern: render() returning; GL: glFinish); meshes are uploaded
-// before timing. cavern renders colour + depth (single views: no id buffer, as GL; the CAVE
-// frame is FrameRenderer's as is). Exit status 3 when EGL or llvmpipe is unavailable.
+// The single view is 1280x1024, off axis (BenchScenes.h). A frame is timed from building the
+// view's draw list to the finished image (cavern: SceneDraws::build, its culling included, and
+// render() returning; GL: every instance whole, WholeSceneDraws.h, then glFinish); meshes are
+// uploaded before timing; the two renderers' frames alternate. Triangles per frame count what
+// the GL side submits (the whole scene per view). cavern renders colour + depth (single views:
+// no id buffer, as GL; the CAVE frame is FrameRenderer's as is). Exit status 3 when EGL or
+// llvmpipe is unavailable.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -38,6 +41,7 @@
 #include "EglContext.h"
 #include "FrameTiming.h"
 #include "GlSceneRenderer.h"
+#include "WholeSceneDraws.h"
 #include "cavern/display/DisplayConfig.h"
 #include "cavern/display/Projection.h"
 #include "cavern/frame/FrameRenderer.h"
@@ -188,10 +192,12 @@ Result runSingleView(const std::string& name, const Scene& scene, const ViewSpec
   r.width = SINGLE_VIEW_WIDTH;
   r.height = SINGLE_VIEW_HEIGHT;
   r.pixels = uint64_t(r.width) * uint64_t(r.height);
+  // cavern: SceneDraws (its culling included) and the rasterizer, per frame, as FrameRenderer
+  // does for one view. GL: every instance whole (wholeSceneDraws), as a plain GL renderer.
   const SceneDraws sceneDraws(scene);
-  std::vector<raster::DrawItem> draws;
-  sceneDraws.build(spec, draws);
-  r.triangles = submitted(draws);
+  std::vector<raster::DrawItem> cavernDraws, glDraws;
+  wholeSceneDraws(scene, spec, glDraws);
+  r.triangles = submitted(glDraws);
   raster::View view = rasterView(spec, r.width, r.height, sceneDraws.lights(spec), scene.background);
   view.writeIds = false;  // GL writes colour and depth only
 
@@ -199,13 +205,15 @@ Result runSingleView(const std::string& name, const Scene& scene, const ViewSpec
   std::vector<std::function<void()>> renderers;
   if (o.runCavern)
     renderers.push_back([&] {
+      sceneDraws.build(spec, cavernDraws);
       r.cavernStats = raster::Stats{};
-      rasterizer.render(view, draws, target, &r.cavernStats);
+      rasterizer.render(view, cavernDraws, target, &r.cavernStats);
     });
   if (gl) {
-    gl->upload(draws);
+    gl->upload(glDraws);
     renderers.push_back([&] {
-      gl->drawView(glTarget, view, draws);
+      wholeSceneDraws(scene, spec, glDraws);
+      gl->drawView(glTarget, view, glDraws);
       gl->finish();
     });
   }
@@ -239,7 +247,7 @@ Result runCave(const Scene& scene, const DisplayConfig& display, const Options& 
   r.views = int(display.walls.size() * eyes.size());
   r.width = display.walls.at(0).pixelWidth;
   r.height = display.walls.at(0).pixelHeight;
-  const SceneDraws sceneDraws(scene);
+  const SceneDraws sceneDraws(scene);  // for the lights (FrameRenderer has its own for the draws)
   std::vector<raster::DrawItem> draws;
   std::vector<int> targets;
   for (const WallConfig& w : display.walls)
@@ -248,7 +256,7 @@ Result runCave(const Scene& scene, const DisplayConfig& display, const Options& 
       const ViewSpec spec = computeViewSpec(display.screenInRoom(w, head), viewer.eyeInRoom(eyes[e]), eyes[e],
                                             display.viewer.nearCap);
       if (spec.visible) {
-        sceneDraws.build(spec, draws);
+        wholeSceneDraws(scene, spec, draws);
         r.triangles += submitted(draws);
         if (gl) gl->upload(draws);
       }
@@ -271,7 +279,7 @@ Result runCave(const Scene& scene, const DisplayConfig& display, const Options& 
         for (Eye e : eyes) {
           const ViewSpec spec = computeViewSpec(screen, viewer.eyeInRoom(e), e, display.viewer.nearCap);
           if (spec.visible)
-            sceneDraws.build(spec, draws);
+            wholeSceneDraws(scene, spec, draws);
           else
             draws.clear();
           const raster::View view = rasterView(spec, w.pixelWidth, w.pixelHeight, sceneDraws.lights(spec), scene.background);
@@ -358,7 +366,7 @@ void writeCsv(const std::string& path, const std::vector<Result>& results, const
   if (!f) throw std::runtime_error("cannot write " + path);
   f << "scene,views,width,height,pixels_per_frame,triangles_per_frame,threads,frames,malloc,gl_renderer,"
        "cavern_ms_median,cavern_ms_best,cavern_mtri_s,cavern_mpix_s,cavern_front_ms,cavern_raster_ms,cavern_resolve_ms,"
-       "cavern_triangles_rasterized,cavern_fragments_shaded,cavern_cpu_ms_median,"
+       "cavern_triangles_in,cavern_triangles_rasterized,cavern_fragments_shaded,cavern_cpu_ms_median,"
        "llvmpipe_ms_median,llvmpipe_ms_best,llvmpipe_mtri_s,llvmpipe_mpix_s,llvmpipe_cpu_ms_median,ratio_llvmpipe_over_cavern,"
        "coverage_agree,depth_agree,colour_agree,depth_rel_tol,pixels_both_covered,pixels_only_cavern,pixels_only_llvmpipe,"
        "pixels_depth_differs,max_rel_depth_diff_agreeing\n";
@@ -369,10 +377,10 @@ void writeCsv(const std::string& path, const std::vector<Result>& results, const
       f << fixed(r.cavern->median, 3) << "," << fixed(r.cavern->best, 3) << "," << fixed(mega(r.triangles, r.cavern->median), 3)
         << "," << fixed(mega(r.pixels, r.cavern->median), 3) << "," << fixed(r.cavernStats.nsFrontEnd / 1e6, 3) << ","
         << fixed(r.cavernStats.nsRaster / 1e6, 3) << "," << fixed(r.cavernStats.nsResolve / 1e6, 3) << ","
-        << r.cavernStats.trianglesRasterized << "," << r.cavernStats.fragmentsShaded << "," << fixed(r.cavern->cpuMedian, 3)
-        << ",";
+        << r.cavernStats.trianglesIn << "," << r.cavernStats.trianglesRasterized << "," << r.cavernStats.fragmentsShaded << ","
+        << fixed(r.cavern->cpuMedian, 3) << ",";
     else
-      f << ",,,,,,,,,,";
+      f << ",,,,,,,,,,,";
     if (r.gl)
       f << fixed(r.gl->median, 3) << "," << fixed(r.gl->best, 3) << "," << fixed(mega(r.triangles, r.gl->median), 3) << ","
         << fixed(mega(r.pixels, r.gl->median), 3) << "," << fixed(r.gl->cpuMedian, 3) << ",";
