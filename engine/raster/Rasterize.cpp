@@ -3,6 +3,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstring>
 
 #include "Simd.h"
 #include "Srgb.h"
@@ -19,7 +20,8 @@ using simd::vu8;
 
 TileBuffers::TileBuffers()
     : depth(size_t(MAX_SAMPLES) * TILE_PIXELS + simd::LANES), colour(size_t(MAX_SAMPLES) * TILE_PIXELS + simd::LANES),
-      id(TILE_PIXELS + simd::LANES), count(size_t(MAX_SAMPLES) * TILE_PIXELS + simd::LANES) {}
+      id(TILE_PIXELS + simd::LANES), count(size_t(MAX_SAMPLES) * TILE_PIXELS + simd::LANES),
+      vis(TILE_PIXELS + simd::LANES, NO_VISIBLE) {}
 
 namespace {
 
@@ -95,13 +97,17 @@ void shadeLanes(const TriangleInTile& c, vf8 fx, vf8 fy, uint32_t active, Shaded
     const vf8 len = simd::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     const vi8 ok = (len > splat(0.0f)) & (len < splat(INFINITY));
     const vf8 scale = flip / simd::select(ok, len, splat(1.0f));
-    const vf8 pLen = simd::sqrt(out.position[0] * out.position[0] + out.position[1] * out.position[1] +
-                                out.position[2] * out.position[2]);
-    const vi8 pOk = pLen > splat(0.0f);
-    const vf8 pScale = splat(-1.0f) / simd::select(pOk, pLen, splat(1.0f));
-    for (int i = 0; i < 3; ++i) {
-      const vf8 fallback = simd::select(pOk, out.position[i] * pScale, splat(i == 2 ? 1.0f : 0.0f));
-      out.normal[i] = simd::select(ok, n[i] * scale, fallback);
+    for (int i = 0; i < 3; ++i) out.normal[i] = n[i] * scale;
+    if ((simd::bits(ok) & active) != active) {
+      // A zero or non-finite normal faces the eye instead.
+      const vf8 pLen = simd::sqrt(out.position[0] * out.position[0] + out.position[1] * out.position[1] +
+                                  out.position[2] * out.position[2]);
+      const vi8 pOk = pLen > splat(0.0f);
+      const vf8 pScale = splat(-1.0f) / simd::select(pOk, pLen, splat(1.0f));
+      for (int i = 0; i < 3; ++i) {
+        const vf8 fallback = simd::select(pOk, out.position[i] * pScale, splat(i == 2 ? 1.0f : 0.0f));
+        out.normal[i] = simd::select(ok, out.normal[i], fallback);
+      }
     }
   }
   if (c.textured || c.view->writeSurface)
@@ -162,24 +168,27 @@ uint32_t blendOver(uint32_t dst, const vf8 rgba[4], int j) noexcept {
 // Pixels that passed the depth test, waiting to be shaded eight at a time (small triangles cover
 // one to three pixels per row: shading rows would leave most lanes idle).
 struct FragmentQueue {
-  uint16_t index[simd::LANES];    // tile-local pixel, y * TILE_SIZE + x
-  uint16_t samples[simd::LANES];  // bit s: sample s passed
+  uint16_t index[simd::LANES] = {};    // tile-local pixel, y * TILE_SIZE + x
+  uint16_t samples[simd::LANES] = {};  // bit s: sample s passed
   int count = 0;
 };
 
 // Shades the queued pixels and writes colour (and, for alpha-tested draws, depth), id, surface.
 template <int S>
-void flush(const TriangleInTile& c, FragmentQueue& queue, TileContext& tile, float zMin, float zMax) noexcept {
+void flush(const TriangleInTile& c, FragmentQueue& queue, TileContext& tile, float zMin, float zMax,
+           bool count = true) noexcept {
   const TriangleRecord& t = *c.t;
   const DrawState& d = *c.d;
   TileBuffers& buf = *tile.buffers;
   const int n = queue.count;
   queue.count = 0;
-  vf8 fx = splat(0.0f), fy = splat(0.0f);
-  for (int j = 0; j < n; ++j) {
-    fx[j] = float(queue.index[j] % TILE_SIZE);
-    fy[j] = float(queue.index[j] / TILE_SIZE);
-  }
+  typedef uint16_t vh8 __attribute__((vector_size(16)));
+  vh8 index16;
+  std::memcpy(&index16, queue.index, sizeof index16);
+  const vi8 index = __builtin_convertvector(index16, vi8);
+  const vf8 fx = __builtin_convertvector(index & (TILE_SIZE - 1), vf8);
+  const vf8 fy = __builtin_convertvector(index >> 6, vf8);
+  static_assert(TILE_SIZE == 64, "fy = index >> 6");
   const uint32_t active = (1u << n) - 1u;
   Shaded sh;
   shadeLanes(c, fx, fy, active, sh);
@@ -197,7 +206,7 @@ void flush(const TriangleInTile& c, FragmentQueue& queue, TileContext& tile, flo
         }
     }
   }
-  tile.fragments += uint64_t(std::popcount(keep));
+  if (count) tile.fragments += uint64_t(std::popcount(keep));
   if (c.blend) {
     for (uint32_t m = keep; m; m &= m - 1) {
       const int j = std::countr_zero(m);
@@ -216,6 +225,7 @@ void flush(const TriangleInTile& c, FragmentQueue& queue, TileContext& tile, flo
     const size_t i = queue.index[j];
     if (S == 1) {
       buf.colour[i] = packed[j];
+      buf.vis[i] = NO_VISIBLE;  // this colour is final: no deferred shading over it
     } else {
       for (int s = 0; s < S; ++s)
         if (samples >> s & 1u) buf.colour[size_t(s) * TILE_PIXELS + i] = packed[j];
@@ -233,13 +243,10 @@ void flush(const TriangleInTile& c, FragmentQueue& queue, TileContext& tile, flo
   }
 }
 
-// The body, specialized per sample count so its per-sample arrays live in registers.
+// The per-(triangle, tile) constants of the row loop and of shading.
 template <int S>
-void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& tile, const PixelRect& r) noexcept {
+void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const TileContext& tile, TriangleInTile& c) noexcept {
   const ViewConstants& view = *tile.view;
-  TileBuffers& buf = *tile.buffers;
-
-  TriangleInTile c;
   c.t = &t;
   c.d = &d;
   c.view = &view;
@@ -251,11 +258,9 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
   // Unlit materials need no special case: lightSurface8 and lightTriangle return the base colour.
   c.phong = d.shading == ShadingModel::Phong;
   c.flatColour = d.shading == ShadingModel::Flat;
-  int64_t reachTerm[3];
   for (int k = 0; k < 3; ++k) {
     for (int s = 0; s < S; ++s)
       c.sampleOffset[k][s] = t.edgeSubA[k] * view.sampleSubX[s] + t.edgeSubB[k] * view.sampleSubY[s];
-    reachTerm[k] = (absI(t.edgeSubA[k]) + absI(t.edgeSubB[k])) * int64_t(view.sampleReach);
     c.qDx[k] = float(t.q[k][1]);
   }
   c.depthDx = float(t.depth[1]);
@@ -283,6 +288,22 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
     }
   }
 
+}
+
+// The body, specialized per sample count so its per-sample arrays live in registers. Deferred
+// (one sample, opaque draws): only depth, id and the visibility buffer are written here; the
+// tile's visible pixels are shaded once each when the tile is finished (resolveVisibility).
+template <int S, bool Deferred>
+void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& tile, const PixelRect& r,
+                      uint32_t visIndex) noexcept {
+  const ViewConstants& view = *tile.view;
+  TileBuffers& buf = *tile.buffers;
+
+  TriangleInTile c;
+  prepareTriangleInTile<S>(t, d, tile, c);
+  int64_t reachTerm[3];
+  for (int k = 0; k < 3; ++k)
+    reachTerm[k] = (absI(t.edgeSubA[k]) + absI(t.edgeSubB[k])) * int64_t(view.sampleReach);
   const vf8 laneF = simd::laneIndex();
   FragmentQueue queue;
   const vi8 laneI = simd::laneIndexi();
@@ -331,6 +352,39 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
         float* q = buf.depth.data() + size_t(s) * TILE_PIXELS + li;
         simd::store(q, simd::select(pass[s], z[s], simd::load(q)));
       }
+    if constexpr (Deferred) {
+      uint32_t* vis = buf.vis.data() + li;
+      simd::storeu(vis, simd::selectu(pass[0], vu8{0, 0, 0, 0, 0, 0, 0, 0} + visIndex, simd::loadu(vis)));
+      uint32_t* id = buf.id.data() + li;
+      simd::storeu(id, simd::selectu(pass[0], vu8{0, 0, 0, 0, 0, 0, 0, 0} + t.primitiveId, simd::loadu(id)));
+      tile.fragments += uint64_t(std::popcount(anyPass));
+      return;
+    }
+    // A mostly covered row (large triangles) is shaded in place with contiguous stores; the
+    // pixels of sparse rows are queued and shaded eight at a time.
+    if (S == 1 && !c.blend && !c.mask && std::popcount(anyPass) > simd::LANES / 2) {
+      Shaded sh;
+      const vf8 fx = splat(float(bx - tile.rect.x0)) + laneF, fy = splat(float(y - tile.rect.y0));
+      shadeLanes(c, fx, fy, anyPass, sh);
+      const vu8 packed = packSrgba8x8(sh.rgba);
+      uint32_t* colour = buf.colour.data() + li;
+      simd::storeu(colour, simd::selectu(pass[0], packed, simd::loadu(colour)));
+      uint32_t* vis = buf.vis.data() + li;
+      simd::storeu(vis, simd::selectu(pass[0], vu8{0, 0, 0, 0, 0, 0, 0, 0} + NO_VISIBLE, simd::loadu(vis)));
+      uint32_t* id = buf.id.data() + li;
+      const vu8 ids = vu8{0, 0, 0, 0, 0, 0, 0, 0} + t.primitiveId;
+      simd::storeu(id, simd::selectu(pass[0], ids, simd::loadu(id)));
+      if (tile.surface)
+        for (uint32_t m = anyPass; m; m &= m - 1) {
+          const int j = std::countr_zero(m);
+          SurfaceSample& out = tile.surface[size_t(y) * size_t(view.width) + size_t(bx + j)];
+          out.eyePosition = Vec3f(sh.position[0][j], sh.position[1][j], sh.position[2][j]);
+          out.eyeNormal = Vec3f(sh.normal[0][j], sh.normal[1][j], sh.normal[2][j]);
+          out.uv = Vec2f(sh.uv[0][j], sh.uv[1][j]);
+        }
+      tile.fragments += uint64_t(std::popcount(anyPass));
+      return;
+    }
     // Queue the passing pixels; shading runs on eight queued pixels at a time.
     for (uint32_t m = anyPass; m; m &= m - 1) {
       const int j = std::countr_zero(m);
@@ -398,11 +452,64 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
 void rasterizeInTile(const TriangleRecord& t, const DrawState& d, TileContext& tile) noexcept {
   const PixelRect r = intersect(tile.rect, t.bounds);
   if (r.empty()) return;
-  switch (tile.view->samples) {
-    case 1: rasterizeSamples<1>(t, d, tile, r); break;
-    case 4: rasterizeSamples<4>(t, d, tile, r); break;
-    default: rasterizeSamples<16>(t, d, tile, r); break;
+  TileBuffers& buf = *tile.buffers;
+  const bool lit = tile.view->mode == ShadingMode::Lit;
+  if (tile.view->samples == 1 && lit && d.alphaMode == AlphaMode::Opaque) {
+    buf.visTriangles.push_back(&t);
+    buf.visStates.push_back(&d);
+    rasterizeSamples<1, true>(t, d, tile, r, uint32_t(buf.visTriangles.size() - 1));
+    return;
   }
+  // Blending reads the colour below: the deferred surfaces must be shaded first.
+  if (d.alphaMode == AlphaMode::Blend && lit) resolveVisibility(tile);
+  switch (tile.view->samples) {
+    case 1: rasterizeSamples<1, false>(t, d, tile, r, 0); break;
+    case 4: rasterizeSamples<4, false>(t, d, tile, r, 0); break;
+    default: rasterizeSamples<16, false>(t, d, tile, r, 0); break;
+  }
+}
+
+void resolveVisibility(TileContext& tile) noexcept {
+  TileBuffers& buf = *tile.buffers;
+  const size_t n = buf.visTriangles.size();
+  if (n == 0) return;
+  // Counting sort of the tile's visible pixels by triangle, then each triangle's pixels shaded
+  // eight at a time: every visible pixel exactly once, whatever the overdraw.
+  buf.visStart.assign(n + 1, 0);
+  const int w = tile.rect.x1 - tile.rect.x0, h = tile.rect.y1 - tile.rect.y0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const uint32_t v = buf.vis[size_t(y) * TILE_SIZE + size_t(x)];
+      if (v != NO_VISIBLE) ++buf.visStart[v + 1];
+    }
+  for (size_t k = 0; k < n; ++k) buf.visStart[k + 1] += buf.visStart[k];
+  buf.visFill.assign(buf.visStart.begin(), buf.visStart.end() - 1);
+  buf.visPixels.resize(buf.visStart[n]);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t li = size_t(y) * TILE_SIZE + size_t(x);
+      const uint32_t v = buf.vis[li];
+      if (v != NO_VISIBLE) {
+        buf.visPixels[buf.visFill[v]++] = uint16_t(li);
+        buf.vis[li] = NO_VISIBLE;
+      }
+    }
+  for (size_t k = 0; k < n; ++k) {
+    const uint32_t first = buf.visStart[k], last = buf.visStart[k + 1];
+    if (first == last) continue;
+    const TriangleRecord& t = *buf.visTriangles[k];
+    TriangleInTile c;
+    prepareTriangleInTile<1>(t, *buf.visStates[k], tile, c);
+    FragmentQueue queue;
+    for (uint32_t i = first; i < last; ++i) {
+      queue.index[queue.count] = buf.visPixels[i];
+      queue.samples[queue.count] = 1;
+      if (++queue.count == simd::LANES) flush<1>(c, queue, tile, t.depthMin, t.depthMax, false);
+    }
+    if (queue.count) flush<1>(c, queue, tile, t.depthMin, t.depthMax, false);
+  }
+  buf.visTriangles.clear();
+  buf.visStates.clear();
 }
 
 }  // namespace cavern::raster

@@ -20,6 +20,13 @@ struct TileBuffers {
   // Per 8x8 block: a lower bound of every depth stored in the block (all samples). A triangle
   // whose nearest depth is not above it cannot pass the GREATER test anywhere in the block.
   float blockMin[TILE_BLOCKS] = {};
+  // Visibility buffer of the deferred path (one sample, opaque draws): per pixel the index of
+  // the nearest triangle so far in visTriangles, or NO_VISIBLE (background, or colour final).
+  std::vector<uint32_t> vis;  // TILE_PIXELS
+  std::vector<const TriangleRecord*> visTriangles;
+  std::vector<const DrawState*> visStates;
+  std::vector<uint32_t> visStart, visFill;  // resolveVisibility's counting sort
+  std::vector<uint16_t> visPixels;
 
   TileBuffers();
 };
@@ -34,7 +41,14 @@ struct TileContext {
   uint64_t blocksOccluded = 0;
 };
 
-// Rasterizes the part of t inside the tile.
+inline constexpr uint32_t NO_VISIBLE = 0xFFFFFFFFu;
+
+// Rasterizes the part of t inside the tile. Opaque draws at one sample are deferred: their
+// visible pixels are shaded by resolveVisibility.
 void rasterizeInTile(const TriangleRecord& t, const DrawState& draw, TileContext& tile) noexcept;
+
+// Shades every pixel whose nearest surface is a deferred triangle (once per pixel); call when
+// the tile's last triangle is done (and before blending). Leaves the visibility buffer empty.
+void resolveVisibility(TileContext& tile) noexcept;
 
 }  // namespace cavern::raster

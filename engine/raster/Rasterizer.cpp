@@ -559,6 +559,7 @@ void ViewWork::tile(uint32_t index) noexcept {
       rasterizeInTile(t, states[t.draw], tc);
     }
   }
+  resolveVisibility(tc);
   const auto t1 = Clock::now();
   resolveTile(constants, rect, buffers, *job.target);
   nsRaster.fetch_add(uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count()),

@@ -37,6 +37,10 @@ void clearTileBuffers(const ViewConstants& view, uint32_t clearColour, const Pix
     }
   }
   for (int y = 0; y < h; ++y) std::fill_n(b.id.data() + size_t(y) * TILE_SIZE, w, NO_PRIMITIVE);
+  // The visibility buffer is left empty by resolveVisibility; only a tile abandoned halfway
+  // (never, short of a bug) would need more than the bookkeeping reset.
+  b.visTriangles.clear();
+  b.visStates.clear();
   std::fill(std::begin(b.blockMin), std::end(b.blockMin), 0.0f);
 }
 

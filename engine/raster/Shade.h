@@ -56,12 +56,13 @@ inline void addLight8(const vf8 n[3], const vf8 v[3], const vf8 l[3], const vf8 
   if (!simd::bits(lit)) return;
   vf8 spec = splat(0.0f);
   if (s.specular != 0.0f) {
+    // (N.H / |H|)^shininess = ((N.H)^2 / H.H)^(shininess / 2) where N.H > 0: no square root.
     const vf8 h[3] = {l[0] + v[0], l[1] + v[1], l[2] + v[2]};
-    const vf8 hLen = simd::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-    const vi8 hOk = hLen > splat(0.0f);
-    const vf8 nDotH = (n[0] * h[0] + n[1] * h[1] + n[2] * h[2]) / simd::select(hOk, hLen, splat(1.0f));
-    spec = simd::select(hOk, splat(s.specular) * simd::powUnit(simd::vmin(nDotH, splat(1.0f)), s.shininess),
-                        splat(0.0f));
+    const vf8 hh = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
+    const vf8 nh = n[0] * h[0] + n[1] * h[1] + n[2] * h[2];
+    const vi8 ok = (hh > splat(0.0f)) & (nh > splat(0.0f));
+    const vf8 cos2 = simd::vmin(nh * nh / simd::select(ok, hh, splat(1.0f)), splat(1.0f));
+    spec = simd::select(ok, splat(s.specular) * simd::powUnit(cos2, 0.5f * s.shininess), splat(0.0f));
   }
   for (int c = 0; c < 3; ++c)
     rgb[c] += simd::select(lit, radiance[c] * (base[c] * nDotL + spec), splat(0.0f));
@@ -99,7 +100,7 @@ inline void lightSurface8(const ShadeContext& s, const simd::vf8 base[4], const 
     const vf8 safeD2 = simd::select(ok, d2, splat(1.0f));
     const vf8 invD = splat(1.0f) / simd::sqrt(safeD2);
     const vf8 l[3] = {toLight[0] * invD, toLight[1] * invD, toLight[2] * invD};
-    const vf8 atten = simd::select(ok, splat(1.0f) / safeD2, splat(0.0f));
+    const vf8 atten = simd::select(ok, invD * invD, splat(0.0f));
     const vf8 radiance[3] = {splat(s.pointColour.x) * atten, splat(s.pointColour.y) * atten,
                              splat(s.pointColour.z) * atten};
     shade_detail::addLight8(n, v, l, radiance, base, s, rgb);
