@@ -15,7 +15,7 @@
 #   1. builds Release (scripts/build.sh release; only the programs it runs)
 #   2. build/release/bench/llvmpipe/llvmpipe_compare twice: as is, and with GLIBC_TUNABLES set so
 #      that glibc's malloc keeps llvmpipe's per-frame buffers mapped (it faults them back in every
-#      frame otherwise); merges both into compare.csv against the faster llvmpipe run
+#      frame otherwise); compare.csv: cavern as is against the faster llvmpipe run
 #   3. cavern replay of 2CylinderEngine.glb on cave4.json, 900 frames, no images: summary.json's p50/p99
 #   4. valgrind --tool=callgrind on a short replay (--threads 0), collecting only inside
 #      FrameRenderer::render: instructions per frame and the top functions
@@ -69,11 +69,12 @@ done
 echo "== 2. cavern against llvmpipe ($threads threads)"
 echo "-- 2a. glibc malloc as is"
 "$bin/bench/llvmpipe/llvmpipe_compare" --threads "$threads" "${compare_opts[@]}" --csv "$out/compare_default_malloc.csv"
-echo "-- 2b. GLIBC_TUNABLES=$tunables (llvmpipe only; cavern is taken from 2a)"
+echo "-- 2b. GLIBC_TUNABLES=$tunables"
 GLIBC_TUNABLES="$tunables" "$bin/bench/llvmpipe/llvmpipe_compare" --threads "$threads" "${compare_opts[@]}" \
-  --renderer llvmpipe --csv "$out/compare_tuned_malloc.csv"
+  --csv "$out/compare_tuned_malloc.csv"
 
-# compare.csv: cavern (2a) against the faster llvmpipe run (by median) of 2a and 2b, per scene.
+# compare.csv: cavern as is (2a, glibc's default malloc) against the faster llvmpipe run (by
+# median) of 2a and 2b, per scene; cavern under the tuned malloc (2b) is listed beside it.
 awk -F, -v OFS=, '
   FNR == 1 { for (i = 1; i <= NF; ++i) col[FILENAME, $i] = i; next }
   function get(f, name) { return $(col[f, name]) }
@@ -81,45 +82,51 @@ awk -F, -v OFS=, '
     s = $1; order[++n] = s
     views[s] = get(ARGV[1], "views"); px[s] = get(ARGV[1], "pixels_per_frame"); tri[s] = get(ARGV[1], "triangles_per_frame")
     cmed[s] = get(ARGV[1], "cavern_ms_median"); cbest[s] = get(ARGV[1], "cavern_ms_best"); ccpu[s] = get(ARGV[1], "cavern_cpu_ms_median")
-    dcpu[s] = get(ARGV[1], "llvmpipe_cpu_ms_median")
-    dmed[s] = get(ARGV[1], "llvmpipe_ms_median"); dbest[s] = get(ARGV[1], "llvmpipe_ms_best")
+    dmed[s] = get(ARGV[1], "llvmpipe_ms_median"); dbest[s] = get(ARGV[1], "llvmpipe_ms_best"); dcpu[s] = get(ARGV[1], "llvmpipe_cpu_ms_median")
     cov[s] = get(ARGV[1], "coverage_agree"); dep[s] = get(ARGV[1], "depth_agree"); thr = get(ARGV[1], "threads")
     next
   }
-  { s = $1; tmed[s] = get(ARGV[2], "llvmpipe_ms_median"); tbest[s] = get(ARGV[2], "llvmpipe_ms_best"); tcpu[s] = get(ARGV[2], "llvmpipe_cpu_ms_median") }
+  {
+    s = $1; tmed[s] = get(ARGV[2], "llvmpipe_ms_median"); tbest[s] = get(ARGV[2], "llvmpipe_ms_best"); tcpu[s] = get(ARGV[2], "llvmpipe_cpu_ms_median")
+    ctmed[s] = get(ARGV[2], "cavern_ms_median"); ctbest[s] = get(ARGV[2], "cavern_ms_best")
+  }
   END {
     print "scene,views,pixels_per_frame,triangles_per_frame,threads,cavern_ms_median,cavern_ms_best," \
           "llvmpipe_default_ms_median,llvmpipe_default_ms_best,llvmpipe_tuned_ms_median,llvmpipe_tuned_ms_best," \
           "llvmpipe_faster_malloc,llvmpipe_ms_median,llvmpipe_ms_best,cavern_mtri_s,cavern_mpix_s,llvmpipe_mtri_s," \
           "llvmpipe_mpix_s,ratio_llvmpipe_over_cavern,coverage_agree,depth_agree,goal_3x_at_99.5pct," \
-          "cavern_cpu_ms_median,llvmpipe_cpu_ms_median,cpu_ratio_llvmpipe_over_cavern"
+          "cavern_cpu_ms_median,llvmpipe_cpu_ms_median,cpu_ratio_llvmpipe_over_cavern,ratio_best_llvmpipe_over_cavern," \
+          "cavern_tuned_ms_median,cavern_tuned_ms_best"
     for (k = 1; k <= n; ++k) {
       s = order[k]
-      best = "default"; lmed = dmed[s]; lbest = dbest[s]; lcpu = dcpu[s]
-      if ((s in tmed) && tmed[s] != "" && (lmed == "" || tmed[s] + 0 < lmed + 0)) { best = "tuned"; lmed = tmed[s]; lbest = tbest[s]; lcpu = tcpu[s] }
-      cpuratio = (ccpu[s] > 0 && lcpu != "") ? sprintf("%.3f", lcpu / ccpu[s]) : ""
+      best = "default"; lmed = dmed[s]; lcpu = dcpu[s]
+      if ((s in tmed) && tmed[s] != "" && (lmed == "" || tmed[s] + 0 < lmed + 0)) { best = "tuned"; lmed = tmed[s]; lcpu = tcpu[s] }
+      lbest = dbest[s]
       if (lbest == "" || ((s in tbest) && tbest[s] != "" && tbest[s] + 0 < lbest + 0)) lbest = tbest[s]
       ratio = (cmed[s] > 0 && lmed != "") ? sprintf("%.3f", lmed / cmed[s]) : ""
+      ratiobest = (cbest[s] > 0 && lbest != "") ? sprintf("%.3f", lbest / cbest[s]) : ""
+      cpuratio = (ccpu[s] > 0 && lcpu != "") ? sprintf("%.3f", lcpu / ccpu[s]) : ""
       goal = (ratio != "" && ratio + 0 >= 3 && dep[s] + 0 >= 0.995) ? "yes" : "no"
       cmt = cmed[s] > 0 ? tri[s] / (cmed[s] * 1e3) : 0; cmp = cmed[s] > 0 ? px[s] / (cmed[s] * 1e3) : 0
       lmt = lmed > 0 ? tri[s] / (lmed * 1e3) : 0; lmp = lmed > 0 ? px[s] / (lmed * 1e3) : 0
-      printf "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%.3f,%.3f,%.3f,%.3f,%s,%s,%s,%s,%s,%s,%s\n", s, views[s], px[s], tri[s], thr,
-             cmed[s], cbest[s], dmed[s], dbest[s], tmed[s], tbest[s], best, lmed, lbest, cmt, cmp, lmt, lmp, ratio, cov[s], dep[s], goal,
-             ccpu[s], lcpu, cpuratio
+      printf "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%.3f,%.3f,%.3f,%.3f,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", s, views[s], px[s], tri[s],
+             thr, cmed[s], cbest[s], dmed[s], dbest[s], tmed[s], tbest[s], best, lmed, lbest, cmt, cmp, lmt, lmp, ratio, cov[s], dep[s],
+             goal, ccpu[s], lcpu, cpuratio, ratiobest, ctmed[s], ctbest[s]
     }
   }' "$out/compare_default_malloc.csv" "$out/compare_tuned_malloc.csv" > "$out/compare.csv"
 
 comparison_table() {
   awk -F, 'NR == 1 { next }
-    { if (!h++) printf "%-12s %10s %10s | %10s %10s %7s | %9s | %8s %8s %8s | %9s %9s | %s\n", "scene", "tris/frame", "cavern ms",
-                        "llvmpipe", "(default)", "malloc", "lp/cavern", "cav cpu", "lp cpu", "cpu lp/c", "coverage", "cov+depth",
-                        "goal (>=3x, >=99.5%)"
-      printf "%-12s %10s %10.2f | %10.2f %10.2f %7s | %9s | %8.1f %8.1f %8s | %8.3f%% %8.3f%% | %s\n", $1, $4, $6, $13, $8, $12, $19,
-             $23, $24, $25, 100 * $20, 100 * $21, $22 }' \
-    "$out/compare.csv"
+    { if (!h++) printf "%-11s %10s | %15s | %15s %7s | %15s | %6s %6s | %6s %6s %5s | %8s %8s | %s\n", "scene", "tris/frame",
+                        "cavern med/best", "llvmpipe m/b", "malloc", "lp default m/b", "lp/cav", "(best)", "cavcpu", "lp cpu", "ratio",
+                        "coverage", "cov+dep", "goal"
+      printf "%-11s %10s | %7.1f/%7.1f | %7.1f/%7.1f %7s | %7.1f/%7.1f | %6.2f %6.2f | %6.1f %6.1f %5.2f | %7.3f%% %7.3f%% | %s\n",
+             $1, $4, $6, $7, $13, $14, $12, $8, $9, $19, $26, $23, $24, $25, 100 * $20, 100 * $21, $22 }' "$out/compare.csv"
+  echo "(ms per frame, median/best of the timed frames; lp/cav: llvmpipe (faster malloc) median / cavern (as is) median, (best): the"
+  echo " same for the best frames; cpu: process CPU ms per frame; goal: lp/cav >= 3 at >= 99.5 % coverage+depth agreement)"
 }
 echo
-echo "-- cavern (as is) against the faster llvmpipe run (medians over the timed frames; cpu: process CPU ms per frame)"
+echo "-- cavern (as is) against the faster llvmpipe run"
 comparison_table
 
 echo
