@@ -31,6 +31,7 @@ namespace {
 const char* HELP_HEAD =
     "usage: cavern replay [--display FILE] [--scene FILE] [--track FILE] [--frames N | --seconds S]\n"
     "                     [--rate HZ] [--images all|every:K|none] [--out DIR] [--threads N]\n"
+    "                     [--samples 1|4|16]\n"
     "\n"
     "Replays a recorded head track: frame k uses the track at t = k / rate (a frame clock, not the\n"
     "wall clock), renders every wall and eye, and writes to DIR:\n"
@@ -49,7 +50,8 @@ const char* HELP_TAIL =
     "  --images MODE    all, every:K (every K-th frame) or none (default: every:<rate>, one per second)\n"
     "  --contact-frame K  frame shown in contact_sheet.png (default 0)\n"
     "  --out DIR        output folder (default: replay_out), created if missing\n"
-    "  --threads N      worker threads for views (default 2; 0 renders inline)\n"
+    "  --threads N      rasterizer threads, the calling thread included (default 2; 0 or 1: one)\n"
+    "  --samples N      anti-aliasing samples per pixel: 1 (default), 4 or 16\n"
     "  --quiet          no progress line\n";
 
 HeadTrack loadTrack(const std::optional<std::string>& file) {
@@ -79,7 +81,7 @@ std::string frameName(long k) {
 
 int replayCommand(const std::vector<std::string>& argv) {
   const Args args = parseWithSceneOptions(
-      argv, {"display", "track", "frames", "seconds", "rate", "images", "out", "threads", "contact-frame"},
+      argv, {"display", "track", "frames", "seconds", "rate", "images", "out", "threads", "contact-frame", "samples"},
       {"help", "quiet"}, "replay");
   if (args.flag("help")) {
     std::fputs(HELP_HEAD, stdout);
@@ -132,7 +134,16 @@ int replayCommand(const std::vector<std::string>& argv) {
   fs::create_directories(out, ec);
   if (ec) throw Error("cannot create output folder " + out.string() + ": " + ec.message());
 
-  FrameRenderer renderer(display, scene, FrameRendererOptions{threads});
+  const int samples = static_cast<int>(args.integer("samples", 1));
+  if (samples != 1 && samples != 4 && samples != 16)
+    throw Error("cavern replay: --samples must be 1, 4 or 16, got " + std::to_string(samples));
+  // Replay writes colour images only: no depth or id buffers.
+  FrameRendererOptions options;
+  options.threads = threads;
+  options.samples = samples;
+  options.depth = false;
+  options.ids = false;
+  FrameRenderer renderer(display, scene, options);
   Frame frame;
   const double budgetMs = 1000.0 / rate;
   std::vector<double> frameMs;
@@ -196,7 +207,7 @@ int replayCommand(const std::vector<std::string>& argv) {
      << ",\n  \"frame_ms\": {\"p50\": " << jsonNumber(p50) << ", \"p95\": " << jsonNumber(p95)
      << ", \"p99\": " << jsonNumber(p99) << ", \"max\": " << jsonNumber(maxMs) << "},\n"
      << "  \"frames_over_budget\": " << late.size() << ",\n  \"share_over_budget\": " << jsonNumber(share)
-     << ",\n  \"threads\": " << threads << ",\n  \"images_written\": " << imagesWritten
+     << ",\n  \"threads\": " << threads << ",\n  \"samples\": " << samples << ",\n  \"images_written\": " << imagesWritten
      << ",\n  \"display\": " << jsonQuote(display.file) << ",\n  \"track\": " << jsonQuote(source.track().file)
      << ",\n  \"scene\": " << jsonQuote(scene.source) << "\n}\n";
   js.close();

@@ -88,7 +88,7 @@ void shadeLanes(const TriangleInTile& c, vf8 fx, vf8 fy, uint32_t active, Shaded
   auto varying = [&](int m) {
     return b[0] * splat(t.varyings[0][m]) + b[1] * splat(t.varyings[1][m]) + b[2] * splat(t.varyings[2][m]);
   };
-  const bool needGeometry = c.phong || c.view->writeSurface;
+  const bool needGeometry = (c.phong && !d.shade.unlit) || c.view->writeSurface;
   if (needGeometry) {
     for (int i = 0; i < 3; ++i) out.position[i] = varying(VARYING_EYE_POSITION + i);
     const vf8 flip = splat(t.backFacing ? -1.0f : 1.0f);
@@ -132,7 +132,11 @@ void shadeLanes(const TriangleInTile& c, vf8 fx, vf8 fy, uint32_t active, Shaded
     }
   }
 
-  if (c.phong) {
+  if (d.shade.unlit) {
+    // Unlit (markers, debug geometry): the base colour times the texture, in every model.
+    const Vec4f& f = d.shade.baseColour;
+    for (int i = 0; i < 4; ++i) out.rgba[i] = splat(f[i]) * texel[i];
+  } else if (c.phong) {
     const Vec4f& f = d.shade.baseColour;
     const vf8 base[4] = {splat(f.r) * texel[0], splat(f.g) * texel[1], splat(f.b) * texel[2], splat(f.a) * texel[3]};
     lightSurface8(d.shade, base, out.position, out.normal, out.rgba);
