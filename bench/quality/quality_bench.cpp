@@ -6,7 +6,7 @@
 //
 // The view: cave4.json's front wall from the default head's left eye (off-axis), 640 x 480, the
 // scene of QualityScene.h (grazing checker ground, textured box, thin bars). Each of the nine
-// configurations is timed (median of --runs renders, default 21, interleaved round-robin so
+// configurations is timed (median of --runs renders, default 41, interleaved round-robin so
 // machine load spreads evenly), and its image is compared with the reference: the same view at
 // 4x4 the resolution in 16 tiles of 16 samples each, trilinear, averaged per 4x4 block in linear
 // light (SupersampledReference.h), over all pixels and per PixelClasses.h class (edges, ground,
@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -51,7 +52,7 @@ TextureFilter parseFilter(const std::string& s) {
 struct Config {
   int samples = 1;
   TextureFilter filter = TextureFilter::Trilinear;
-  std::vector<double> ms;
+  std::vector<double> ms, cpuMs;  // per timed render: wall clock, process CPU time (all threads)
   raster::Target image;
   bool deterministic = true;  // every timed render gave the first render's bytes
   bench::ImageError error;                     // all pixels
@@ -62,6 +63,12 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double cpuNowMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
 raster::Target encodeImage(const bench::LinearImage& img) {
@@ -80,7 +87,7 @@ raster::Target encodeImage(const bench::LinearImage& img) {
 
 int main(int argc, char** argv) {
   std::string outDir, glb = "/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb";
-  int threads = 2, runs = 21, width = 640, height = 480, refGrid = 4;
+  int threads = 2, runs = 41, width = 640, height = 480, refGrid = 4;
   bool quick = false, images = false, runsGiven = false, sizeGiven = false, gridGiven = false;
   TextureFilter refFilter = TextureFilter::Trilinear;
   std::string commandLine = "quality_bench";
@@ -161,9 +168,11 @@ int main(int argc, char** argv) {
     for (Config& c : configs) bench::renderAdjusted(rasterizer, view, identity, c.samples, c.filter, c.image, draws);
     for (int r = 0; r < runs; ++r)
       for (Config& c : configs) {
+        const double cpu0 = cpuNowMs();
         const auto a = std::chrono::steady_clock::now();
         bench::renderAdjusted(rasterizer, view, identity, c.samples, c.filter, scratch, draws);
         c.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
+        c.cpuMs.push_back(cpuNowMs() - cpu0);
         c.deterministic = c.deterministic && scratch.colour == c.image.colour;
       }
     const std::string loadAfter = bench::loadAverageNow();
@@ -195,14 +204,15 @@ int main(int argc, char** argv) {
 
     std::ostringstream table;
     char line[512];
-    std::snprintf(line, sizeof line, "%7s %-9s %9s %9s %9s %11s %10s %11s %9s %10s %11s %10s\n", "samples", "filter",
-                  "ms_median", "ms_min", "ms_max", "rmse_srgb8", "max_srgb8", "rmse_lin255", "bad_px_%", "rmse_edge",
+    std::snprintf(line, sizeof line, "%7s %-9s %9s %9s %9s %8s %11s %10s %11s %9s %10s %11s %10s\n", "samples",
+                  "filter", "ms_median", "ms_min", "ms_max", "cpu_ms", "rmse_srgb8", "max_srgb8", "rmse_lin255", "bad_px_%", "rmse_edge",
                   "rmse_ground", "rmse_other");
     table << line;
     for (const Config& c : configs) {
-      std::snprintf(line, sizeof line, "%7d %-9s %9.3f %9.3f %9.3f %11.3f %10.1f %11.3f %9.3f %10.3f %11.3f %10.3f%s\n",
-                    c.samples, filterName(c.filter), median(c.ms), *std::min_element(c.ms.begin(), c.ms.end()),
-                    *std::max_element(c.ms.begin(), c.ms.end()), c.error.rmseSrgb8, c.error.maxSrgb8,
+      std::snprintf(line, sizeof line,
+                    "%7d %-9s %9.3f %9.3f %9.3f %8.3f %11.3f %10.1f %11.3f %9.3f %10.3f %11.3f %10.3f%s\n", c.samples,
+                    filterName(c.filter), median(c.ms), *std::min_element(c.ms.begin(), c.ms.end()),
+                    *std::max_element(c.ms.begin(), c.ms.end()), median(c.cpuMs), c.error.rmseSrgb8, c.error.maxSrgb8,
                     c.error.rmseLinear8, 100.0 * c.error.badPixels, c.edgeError.rmseSrgb8, c.groundError.rmseSrgb8,
                     c.otherError.rmseSrgb8, c.deterministic ? "" : "  NOT DETERMINISTIC");
       table << line;
@@ -231,15 +241,15 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(outDir);
       const std::filesystem::path dir(outDir);
       std::ofstream csv(dir / "quality.csv");
-      csv << "commit,width,height,threads,samples,filter,runs,ms_median,ms_min,ms_max,rmse_srgb8,max_srgb8,"
+      csv << "commit,width,height,threads,samples,filter,runs,ms_median,ms_min,ms_max,cpu_ms_median,rmse_srgb8,max_srgb8,"
              "rmse_linear255,bad_pixel_share,rmse_edge_srgb8,rmse_ground_srgb8,rmse_other_srgb8,reference_spp,"
              "reference_filter,deterministic\n";
       for (const Config& c : configs) {
         std::snprintf(line, sizeof line,
-                      "%s,%d,%d,%d,%d,%s,%d,%.4f,%.4f,%.4f,%.4f,%.2f,%.4f,%.6f,%.4f,%.4f,%.4f,%d,%s,%d\n",
+                      "%s,%d,%d,%d,%d,%s,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.4f,%.6f,%.4f,%.4f,%.4f,%d,%s,%d\n",
                       info.commitLabel().c_str(), width, height, threads, c.samples, filterName(c.filter), runs,
                       median(c.ms), *std::min_element(c.ms.begin(), c.ms.end()),
-                      *std::max_element(c.ms.begin(), c.ms.end()), c.error.rmseSrgb8, c.error.maxSrgb8,
+                      *std::max_element(c.ms.begin(), c.ms.end()), median(c.cpuMs), c.error.rmseSrgb8, c.error.maxSrgb8,
                       c.error.rmseLinear8, c.error.badPixels, c.edgeError.rmseSrgb8, c.groundError.rmseSrgb8,
                       c.otherError.rmseSrgb8, 16 * refGrid * refGrid, filterName(refFilter), c.deterministic ? 1 : 0);
         csv << line;
@@ -276,7 +286,8 @@ int main(int argc, char** argv) {
          << "- view: " << display.name << " wall `" << front.name << "`, left eye of the default head, "
          << width << "x" << height << ", rasterizer threads " << threads << ", colour only\n"
          << "- scene: " << scene.source << "\n"
-         << "- times: median of " << runs << " renders per configuration (round-robin over configurations)\n"
+         << "- times: median of " << runs << " renders per configuration (round-robin over configurations), wall "
+            "clock around Rasterizer::render (ms) and process CPU time (cpu_ms, all threads)\n"
          << "- reference: the view at " << refGrid << "x" << refGrid << " its resolution (rendered as "
          << refGrid * refGrid << " zoomed tiles of " << width << "x" << height << "), 16 samples, "
          << filterName(refFilter) << ", each " << refGrid << "x" << refGrid

@@ -3,17 +3,21 @@
 // and the fitted exponent of each series (slope of log time against log count: 1 is linear).
 //
 //   scaling_bench [--quick] [--out DIR | --csv DIR] [--threads N] [--runs N]
+//                 [--triangles N,N,...] [--mpix X,X,...]
 //
 // The view: cave4.json's front wall from the default head's mono eye (off-axis); the scene: the
 // height field of HeightField.h, which covers every pixel of that view. Colour only, 1 sample,
-// per-pixel Phong. Each point: 2 warm-up renders, then the median of --runs (default 15; --quick: 3).
+// per-pixel Phong. Every point is prepared first and warmed up with 2 renders; then the points
+// are rendered round-robin --runs times (default 15; --quick: 3) and medians reported.
 // --out writes scaling.csv, scaling_triangles.png, scaling_pixels.png and summary.md there.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,6 +35,18 @@ namespace {
 
 using namespace cavern;
 
+// "a,b,c" -> {a, b, c}.
+std::vector<double> parseList(const std::string& s) {
+  std::vector<double> out;
+  size_t at = 0;
+  while (at <= s.size()) {
+    const size_t comma = std::min(s.find(',', at), s.size());
+    out.push_back(std::stod(s.substr(at, comma - at)));
+    at = comma + 1;
+  }
+  return out;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
@@ -43,59 +59,82 @@ struct Point {
   uint64_t rasterized = 0;       // Stats::trianglesRasterized of one render
   uint64_t fragments = 0;        // Stats::fragmentsShaded of one render
   int width = 0, height = 0;
-  std::vector<double> ms, frontMs, rasterMs, resolveMs;  // per run: wall clock; thread times
+  // Per run: wall clock, process CPU time (all threads), stage thread times; milliseconds.
+  std::vector<double> ms, cpuMs, frontMs, rasterMs, resolveMs;
 
   double pixels() const { return double(width) * height; }
   double msMedian() const { return median(ms); }
 };
 
-Point measure(raster::Rasterizer& rasterizer, const Scene& scene, const ViewSpec& spec, int width, int height,
-              int runs) {
-  const SceneDraws sceneDraws(scene);
+// Everything one point renders from, prepared before any timing so that the points can be
+// timed round-robin (a burst of load from other processes then hits every point alike).
+struct Setup {
+  std::shared_ptr<const Scene> scene;
+  std::unique_ptr<SceneDraws> sceneDraws;
   std::vector<raster::DrawItem> draws;
-  sceneDraws.build(spec, draws);
-  raster::View view = rasterView(spec, width, height, sceneDraws.lights(spec), scene.background);
-  view.writeDepth = false;
-  view.writeIds = false;
+  raster::View view;
   raster::Target target;
-  Point p;
-  p.triangles = scene.primitiveCount();
-  p.width = width;
-  p.height = height;
-  for (int i = 0; i < 2; ++i) rasterizer.render(view, draws, target);
-  for (int r = 0; r < runs; ++r) {
-    raster::Stats s;
-    const auto a = std::chrono::steady_clock::now();
-    rasterizer.render(view, draws, target, &s);
-    p.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
-    p.frontMs.push_back(s.nsFrontEnd * 1e-6);
-    p.rasterMs.push_back(s.nsRaster * 1e-6);
-    p.resolveMs.push_back(s.nsResolve * 1e-6);
-    p.rasterized = s.trianglesRasterized;
-    p.fragments = s.fragmentsShaded;
-  }
-  return p;
+  Point point;
+};
+
+std::unique_ptr<Setup> prepare(std::shared_ptr<const Scene> scene, const ViewSpec& spec, int width, int height) {
+  auto s = std::make_unique<Setup>();
+  s->scene = std::move(scene);
+  s->sceneDraws = std::make_unique<SceneDraws>(*s->scene);
+  s->sceneDraws->build(spec, s->draws);
+  s->view = rasterView(spec, width, height, s->sceneDraws->lights(spec), s->scene->background);
+  s->view.writeDepth = false;
+  s->view.writeIds = false;
+  s->point.triangles = s->scene->primitiveCount();
+  s->point.width = width;
+  s->point.height = height;
+  return s;
+}
+
+double cpuNowMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+void renderOnce(raster::Rasterizer& rasterizer, Setup& s, bool record) {
+  raster::Stats st;
+  const double cpu0 = cpuNowMs();
+  const auto a = std::chrono::steady_clock::now();
+  rasterizer.render(s.view, s.draws, s.target, &st);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count();
+  const double cpu = cpuNowMs() - cpu0;
+  if (!record) return;
+  Point& p = s.point;
+  p.ms.push_back(ms);
+  p.cpuMs.push_back(cpu);
+  p.frontMs.push_back(st.nsFrontEnd * 1e-6);
+  p.rasterMs.push_back(st.nsRaster * 1e-6);
+  p.resolveMs.push_back(st.nsResolve * 1e-6);
+  p.rasterized = st.trianglesRasterized;
+  p.fragments = st.fragmentsShaded;
 }
 
 std::string formatRow(const Point& p) {
   char line[320];
   const double ms = p.msMedian();
-  std::snprintf(line, sizeof line, "%9u %9llu %5dx%-5d %7.3f %9.3f %9.3f %9.2f %8.3f %9.3f %9.3f %10.3f\n",
+  std::snprintf(line, sizeof line, "%9u %9llu %5dx%-5d %7.3f %9.3f %9.3f %9.3f %9.2f %8.3f %9.3f %9.3f %10.3f\n",
                 p.triangles, static_cast<unsigned long long>(p.rasterized), p.width, p.height, p.pixels() * 1e-6, ms,
-                *std::min_element(p.ms.begin(), p.ms.end()), ms * 1e6 / p.triangles, ms * 1e6 / p.pixels(),
-                median(p.frontMs), median(p.rasterMs), median(p.resolveMs));
+                *std::min_element(p.ms.begin(), p.ms.end()), median(p.cpuMs), ms * 1e6 / p.triangles,
+                ms * 1e6 / p.pixels(), median(p.frontMs), median(p.rasterMs), median(p.resolveMs));
   return line;
 }
 
-const char* HEADER = "triangles   drawn    width x height  Mpix  ms_median   ms_min  ns/tri   ns/px  front_ms "
-                     "raster_ms resolve_ms\n";
+const char* HEADER = "triangles   drawn    width x height  Mpix  ms_median   ms_min    cpu_ms  ns/tri   ns/px "
+                     " front_ms raster_ms resolve_ms\n";
 
 // Exponents of frame time and of each stage's thread time against x (all points; last two).
 std::string exponents(const std::vector<Point>& pts, bool byTriangles) {
-  std::vector<double> x, ms, f, r, v;
+  std::vector<double> x, ms, cpu, f, r, v;
   for (const Point& p : pts) {
     x.push_back(byTriangles ? p.triangles : p.pixels());
     ms.push_back(p.msMedian());
+    cpu.push_back(median(p.cpuMs));
     f.push_back(median(p.frontMs));
     r.push_back(median(p.rasterMs));
     v.push_back(median(p.resolveMs));
@@ -104,12 +143,13 @@ std::string exponents(const std::vector<Point>& pts, bool byTriangles) {
     if (x.size() < 2) return 0.0;
     return bench::logLogSlope({x[x.size() - 2], x.back()}, {y[y.size() - 2], y.back()});
   };
-  char line[400];
+  char line[480];
   std::snprintf(line, sizeof line,
                 "exponent of time against %s (least squares over all points; last two points): frame %.3f (%.3f), "
-                "front end %.3f (%.3f), raster %.3f (%.3f), resolve %.3f (%.3f)\n",
-                byTriangles ? "triangles" : "pixels", bench::logLogSlope(x, ms), last2(ms), bench::logLogSlope(x, f),
-                last2(f), bench::logLogSlope(x, r), last2(r), bench::logLogSlope(x, v), last2(v));
+                "process CPU %.3f (%.3f), front end %.3f (%.3f), raster %.3f (%.3f), resolve %.3f (%.3f)\n",
+                byTriangles ? "triangles" : "pixels", bench::logLogSlope(x, ms), last2(ms), bench::logLogSlope(x, cpu),
+                last2(cpu), bench::logLogSlope(x, f), last2(f), bench::logLogSlope(x, r), last2(r),
+                bench::logLogSlope(x, v), last2(v));
   return line;
 }
 
@@ -144,6 +184,7 @@ int main(int argc, char** argv) {
   std::string outDir;
   int threads = 2, runs = 15;
   bool quick = false, runsGiven = false;
+  std::vector<double> triangleList, mpixList;
   std::string commandLine = "scaling_bench";
   try {
     for (int i = 1; i < argc; ++i) {
@@ -158,8 +199,10 @@ int main(int argc, char** argv) {
       else if (k == "--out" || k == "--csv") outDir = value();
       else if (k == "--threads") threads = std::stoi(value());
       else if (k == "--runs") { runs = std::stoi(value()); runsGiven = true; }
+      else if (k == "--triangles") triangleList = parseList(value());
+      else if (k == "--mpix") mpixList = parseList(value());
       else if (k == "--help" || k == "-h") {
-        std::printf("scaling_bench [--quick] [--out DIR] [--threads N] [--runs N]\n");
+        std::printf("scaling_bench [--quick] [--out DIR] [--threads N] [--runs N] [--triangles N,N,..] [--mpix X,X,..]\n");
         return 0;
       } else {
         throw std::runtime_error("unknown option " + k);
@@ -167,9 +210,16 @@ int main(int argc, char** argv) {
     }
     if (quick && !runsGiven) runs = 3;
     if (runs < 1) throw std::runtime_error("--runs must be >= 1");
-    const std::vector<uint32_t> triangleCounts =
+    std::vector<uint32_t> triangleCounts =
         quick ? std::vector<uint32_t>{10000, 100000, 1000000} : std::vector<uint32_t>{10000, 30000, 100000, 300000, 1000000};
-    const std::vector<double> megapixels = quick ? std::vector<double>{0.3, 1, 4} : std::vector<double>{0.3, 0.5, 1, 2, 4, 8};
+    std::vector<double> megapixels = quick ? std::vector<double>{0.3, 1, 4} : std::vector<double>{0.3, 0.5, 1, 2, 4, 8};
+    if (!triangleList.empty()) {
+      triangleCounts.clear();
+      for (double t : triangleList) triangleCounts.push_back(static_cast<uint32_t>(std::max(2.0, t)));
+    }
+    if (!mpixList.empty()) megapixels = mpixList;
+    for (double mp : megapixels)
+      if (!(mp > 0 && mp <= 200)) throw std::runtime_error("--mpix values must be in (0, 200]");
     constexpr int TRI_WIDTH = 1280, TRI_HEIGHT = 1024;
     constexpr uint32_t PIXEL_SERIES_TRIANGLES = 100000;
 
@@ -186,60 +236,62 @@ int main(int argc, char** argv) {
                 info.engineDirty.empty() ? "" : " (engine/ has uncommitted changes)", info.loadAverage.c_str(),
                 info.cpu.c_str(), info.cpus);
 
-    std::ostringstream text;
-    text << "(a) frame time against triangle count, " << TRI_WIDTH << "x" << TRI_HEIGHT << "\n" << HEADER;
-    std::fputs(text.str().c_str(), stdout);
-    std::vector<Point> byTriangles, byPixels;
-    for (uint32_t n : triangleCounts) {
-      const Scene scene = bench::makeHeightField(n);
-      byTriangles.push_back(measure(rasterizer, scene, spec, TRI_WIDTH, TRI_HEIGHT, runs));
-      const std::string row = formatRow(byTriangles.back());
-      text << row;
-      std::fputs(row.c_str(), stdout);
-      std::fflush(stdout);
-    }
-    std::string fit = exponents(byTriangles, true);
-    text << fit;
-    std::fputs(fit.c_str(), stdout);
-
-    std::string head = "\n(b) frame time against pixel count, " + std::to_string(PIXEL_SERIES_TRIANGLES) +
-                       "-triangle height field, 4:3 viewports\n" + HEADER;
-    text << head;
-    std::fputs(head.c_str(), stdout);
+    // Every point is prepared first, warmed up with 2 renders, then timed round-robin.
+    std::vector<std::unique_ptr<Setup>> byTriangleSetups, byPixelSetups;
+    for (uint32_t n : triangleCounts)
+      byTriangleSetups.push_back(prepare(std::make_shared<const Scene>(bench::makeHeightField(n)), spec, TRI_WIDTH, TRI_HEIGHT));
     {
-      const Scene scene = bench::makeHeightField(PIXEL_SERIES_TRIANGLES);
+      auto scene = std::make_shared<const Scene>(bench::makeHeightField(PIXEL_SERIES_TRIANGLES));
       for (double mp : megapixels) {
-        const int w = static_cast<int>(std::lround(std::sqrt(mp * 1e6 * 4.0 / 3.0)));
-        const int h = static_cast<int>(std::lround(mp * 1e6 / w));
-        byPixels.push_back(measure(rasterizer, scene, spec, w, h, runs));
-        const std::string row = formatRow(byPixels.back());
-        text << row;
-        std::fputs(row.c_str(), stdout);
-        std::fflush(stdout);
+        const int w = std::max(1, static_cast<int>(std::lround(std::sqrt(mp * 1e6 * 4.0 / 3.0))));
+        const int h = std::max(1, static_cast<int>(std::lround(mp * 1e6 / w)));
+        byPixelSetups.push_back(prepare(scene, spec, w, h));
       }
     }
-    fit = exponents(byPixels, false);
-    text << fit;
-    std::fputs(fit.c_str(), stdout);
+    std::vector<Setup*> all;
+    for (auto& s : byTriangleSetups) all.push_back(s.get());
+    for (auto& s : byPixelSetups) all.push_back(s.get());
+    std::printf("timing %zu points x %d runs, round-robin\n", all.size(), runs);
+    std::fflush(stdout);
+    for (int i = 0; i < 2; ++i)
+      for (Setup* s : all) renderOnce(rasterizer, *s, false);
+    for (int r = 0; r < runs; ++r)
+      for (Setup* s : all) renderOnce(rasterizer, *s, true);
+    std::vector<Point> byTriangles, byPixels;
+    for (auto& s : byTriangleSetups) byTriangles.push_back(s->point);
+    for (auto& s : byPixelSetups) byPixels.push_back(s->point);
+
+    std::ostringstream text;
+    text << "(a) frame time against triangle count, " << TRI_WIDTH << "x" << TRI_HEIGHT << "\n" << HEADER;
+    for (const Point& p : byTriangles) text << formatRow(p);
+    text << exponents(byTriangles, true);
+    text << "\n(b) frame time against pixel count, " << PIXEL_SERIES_TRIANGLES
+         << "-triangle height field, 4:3 viewports\n" << HEADER;
+    for (const Point& p : byPixels) text << formatRow(p);
+    text << exponents(byPixels, false);
+    std::fputs(text.str().c_str(), stdout);
     const std::string loadAfter = bench::loadAverageNow();
     std::printf("load average before %s, after %s\n", info.loadAverage.c_str(), loadAfter.c_str());
     std::printf("ns/tri and ns/px: median frame time divided by the scene's triangles / the viewport's pixels; "
-                "stage times are thread times summed over threads (median per frame)\n");
+                "cpu_ms: process CPU time per frame (all threads); stage times are thread times summed over threads "
+                "(median per frame)\n");
 
     if (!outDir.empty()) {
       std::filesystem::create_directories(outDir);
       const std::filesystem::path dir(outDir);
       std::ofstream csv(dir / "scaling.csv");
       csv << "commit,series,threads,runs,triangles,triangles_rasterized,fragments_shaded,width,height,pixels,"
-             "ms_median,ms_min,ms_max,ns_per_triangle,ns_per_pixel,front_end_ms,raster_ms,resolve_ms\n";
+             "ms_median,ms_min,ms_max,cpu_ms_median,ns_per_triangle,ns_per_pixel,front_end_ms,raster_ms,resolve_ms\n";
       auto write = [&](const char* series, const Point& p) {
         char line[512];
         const double ms = p.msMedian();
-        std::snprintf(line, sizeof line, "%s,%s,%d,%d,%u,%llu,%llu,%d,%d,%.0f,%.4f,%.4f,%.4f,%.3f,%.4f,%.4f,%.4f,%.4f\n",
+        std::snprintf(line, sizeof line,
+                      "%s,%s,%d,%d,%u,%llu,%llu,%d,%d,%.0f,%.4f,%.4f,%.4f,%.4f,%.3f,%.4f,%.4f,%.4f,%.4f\n",
                       info.commitLabel().c_str(), series, threads, runs, p.triangles,
                       static_cast<unsigned long long>(p.rasterized), static_cast<unsigned long long>(p.fragments),
                       p.width, p.height, p.pixels(), ms, *std::min_element(p.ms.begin(), p.ms.end()),
-                      *std::max_element(p.ms.begin(), p.ms.end()), ms * 1e6 / p.triangles, ms * 1e6 / p.pixels(),
+                      *std::max_element(p.ms.begin(), p.ms.end()), median(p.cpuMs), ms * 1e6 / p.triangles,
+                      ms * 1e6 / p.pixels(),
                       median(p.frontMs), median(p.rasterMs), median(p.resolveMs));
         csv << line;
       };
@@ -261,8 +313,9 @@ int main(int argc, char** argv) {
          << "- view: " << display.name << " wall `" << front.name << "`, mono eye of the default head; scene: a "
             "height field covering the whole view (bench/scaling/HeightField.h); colour only, 1 sample, Phong, "
          << threads << " rasterizer threads\n"
-         << "- times: 2 warm-up renders, then the median of " << runs
-         << " (wall clock around Rasterizer::render); stage columns are Stats thread times summed over threads\n"
+         << "- times: every point prepared first, 2 warm-up renders each, then " << runs
+         << " renders of each point round-robin; medians of the wall clock around Rasterizer::render (ms) and of "
+            "the process CPU time (cpu_ms, all threads); stage columns are Stats thread times summed over threads\n"
          << "- ns/tri, ns/px: median frame time over the scene's triangles, over the viewport's pixels\n\n"
          << "```\n" << text.str() << "```\n";
       if (!md) throw std::runtime_error("cannot write " + (dir / "summary.md").string());
