@@ -400,6 +400,68 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
     }
   };
 
+  // A deferred triangle at most four pixels wide (slivers of a detailed model: cylinder sides)
+  // takes two rows per vector, lanes 0-3 in row y and 4-7 in row y + 1: half the row steps.
+  if constexpr (Deferred && S == 1) {
+    if (t.small && r.x1 - r.x0 <= simd::LANES / 2) {
+      const vi8 column = laneI & 3, rowOfLane = laneI >> 2;
+      const vf8 columnF = __builtin_convertvector(column, vf8), rowF = __builtin_convertvector(rowOfLane, vf8);
+      vi8 step[3];
+      int64_t e[3];
+      for (int k = 0; k < 3; ++k) {
+        e[k] = t.edgeC[k] + int64_t(r.x0 - t.originX) * t.edgeA[k] + int64_t(r.y0 - t.originY) * t.edgeB[k];
+        step[k] = column * int32_t(t.edgeA[k]) + rowOfLane * int32_t(t.edgeB[k]);
+      }
+      const vi8 inColumns = column < splati(r.x1 - r.x0);
+      const vf8 zStep = columnF * splat(c.depthDx) + rowF * splat(float(t.depth[2]));
+      const vu8 visValue = vu8{0, 0, 0, 0, 0, 0, 0, 0} + visIndex;
+      const vu8 idValue = vu8{0, 0, 0, 0, 0, 0, 0, 0} + t.primitiveId;
+      for (int y = r.y0; y < r.y1; y += 2) {
+        const bool second = y + 1 < r.y1;
+        const vi8 valid = inColumns & (second ? splati(-1) : (rowOfLane == 0));
+        const vi8 e0 = splati(int32_t(e[0])) + step[0];
+        const vi8 e1 = splati(int32_t(e[1])) + step[1];
+        const vi8 e2 = splati(int32_t(e[2])) + step[2];
+        for (int k = 0; k < 3; ++k) e[k] += 2 * t.edgeB[k];
+        const vi8 cov = ((e0 | e1 | e2) >= 0) & valid;
+        if (!simd::bits(cov)) continue;
+        const size_t li = size_t(y - tile.rect.y0) * TILE_SIZE + size_t(r.x0 - tile.rect.x0);
+        const float zRow = float(t.depth[0] + t.depth[1] * double(r.x0 - t.originX) + t.depth[2] * double(y - t.originY));
+        const vf8 z = simd::vmin(simd::vmax(splat(zRow) + zStep, splat(zMin)), splat(zMax));
+        // Two rows of four: gather the halves, test, write them back.
+        float* d0 = buf.depth.data() + li;
+        float* d1 = second ? d0 + TILE_SIZE : nullptr;
+        vf8 stored = splat(INFINITY);
+        std::memcpy(&stored, d0, 16);
+        if (d1) std::memcpy(reinterpret_cast<float*>(&stored) + 4, d1, 16);
+        const vi8 pass = cov & (z > stored);
+        const uint32_t passBits = simd::bits(pass);
+        if (!passBits) continue;
+        const vf8 newDepth = simd::select(pass, z, stored);
+        std::memcpy(d0, &newDepth, 16);
+        if (d1) std::memcpy(d1, reinterpret_cast<const float*>(&newDepth) + 4, 16);
+        uint32_t* v0 = buf.vis.data() + li;
+        uint32_t* i0 = buf.id.data() + li;
+        vu8 vis = vu8{0, 0, 0, 0, 0, 0, 0, 0}, ids = vu8{0, 0, 0, 0, 0, 0, 0, 0};
+        std::memcpy(&vis, v0, 16);
+        std::memcpy(&ids, i0, 16);
+        if (d1) {
+          std::memcpy(reinterpret_cast<uint32_t*>(&vis) + 4, v0 + TILE_SIZE, 16);
+          std::memcpy(reinterpret_cast<uint32_t*>(&ids) + 4, i0 + TILE_SIZE, 16);
+        }
+        vis = simd::selectu(pass, visValue, vis);
+        ids = simd::selectu(pass, idValue, ids);
+        std::memcpy(v0, &vis, 16);
+        std::memcpy(i0, &ids, 16);
+        if (d1) {
+          std::memcpy(v0 + TILE_SIZE, reinterpret_cast<const uint32_t*>(&vis) + 4, 16);
+          std::memcpy(i0 + TILE_SIZE, reinterpret_cast<const uint32_t*>(&ids) + 4, 16);
+        }
+        tile.fragments += uint64_t(std::popcount(passBits));
+      }
+      return;
+    }
+  }
   // A small triangle at most eight pixels wide (most of a detailed model) is one lane run per
   // row across its box: no block set-up, and no row split where it straddles two blocks.
   if (t.small && r.x1 - r.x0 <= simd::LANES) {
