@@ -37,8 +37,9 @@ Vec4f lightSurface(const ShadeContext& context, const Vec4f& base, const Vec3f& 
 Vec4f shadeFragment(const ShadeContext& context, const Vec3f& eyePosition, const Vec3f& unitNormal,
                     const Vec2f& uv) noexcept;
 
-// lightSurface for eight pixels at once; the specular power uses simd::powUnit (relative error
-// below 1e-5, far under one 8-bit step). base and out are r, g, b, a.
+// lightSurface for eight pixels at once; the specular power uses simd::powUnit: exp2 and log2
+// polynomials (powUnit(x, y) relative error about y * 2.2e-7 + 8e-8: 4e-6 at shininess 32, far
+// under one 8-bit step). base and out are r, g, b, a.
 // (Inline: it runs in the per-pixel loop, whose vectors must stay in registers.)
 inline void lightSurface8(const ShadeContext& context, const simd::vf8 base[4], const simd::vf8 eyePosition[3],
                           const simd::vf8 unitNormal[3], simd::vf8 out[4]) noexcept;

@@ -82,20 +82,19 @@ inline vf8 floor(vf8 a) noexcept {
   return select(small, f, a);
 }
 
-// 2^a for a in [-126, 127]: 2^round(a) times a degree-6 Taylor polynomial of 2^f on
-// f in [-0.5, 0.5] (truncation error < 1.3e-7 relative); below -126 returns 0, above 127 +inf.
+// 2^a for a in [-126, 127]: 2^round(a) times a degree-5 least-squares polynomial of 2^f on
+// f in [-0.5, 0.5] (max relative error 7.8e-8, measured on 20001 points); below -126 returns 0,
+// above 127 +inf.
 inline vf8 exp2(vf8 a) noexcept {
   const vf8 x = vmin(vmax(a, splat(-126.0f)), splat(127.0f));
   const vf8 i = floor(x + splat(0.5f));
   const vf8 f = x - i;  // [-0.5, 0.5]
-  // 2^f = sum (f ln 2)^k / k!, Horner form.
-  vf8 p = splat(1.5403530e-4f);
-  p = p * f + splat(1.3333558e-3f);
-  p = p * f + splat(9.6181291e-3f);
-  p = p * f + splat(5.5504109e-2f);
-  p = p * f + splat(2.4022651e-1f);
-  p = p * f + splat(6.9314718e-1f);
-  p = p * f + splat(1.0f);
+  vf8 p = splat(0.00134004322f);
+  p = p * f + splat(0.0096760371f);
+  p = p * f + splat(0.0555032721f);
+  p = p * f + splat(0.240221074f);
+  p = p * f + splat(0.693147207f);
+  p = p * f + splat(1.00000008f);
   const vi8 e = (__builtin_convertvector(i, vi8) + 127) << 23;
   vf8 scale;
   std::memcpy(&scale, &e, sizeof scale);
@@ -103,8 +102,9 @@ inline vf8 exp2(vf8 a) noexcept {
   return select(a < splat(-126.0f), splat(0.0f), select(a > splat(127.0f), splat(INFINITY), r));
 }
 
-// log2(a) for normal a > 0 (absolute error < 3e-7 on the mantissa polynomial); a <= 0 gives
-// -inf (the callers clamp first).
+// log2(a) for normal a > 0: exponent plus a degree-7 least-squares polynomial of log2(1 + t) on
+// the mantissa t in [0, 1) (max absolute error 3.2e-7, measured on 20001 points; no division).
+// a <= 0 gives -inf (the callers clamp first).
 inline vf8 log2(vf8 a) noexcept {
   vi8 bitsA;
   std::memcpy(&bitsA, &a, sizeof bitsA);
@@ -112,16 +112,16 @@ inline vf8 log2(vf8 a) noexcept {
   const vi8 mantissaBits = (bitsA & 0x007FFFFF) | (127 << 23);
   vf8 m;  // [1, 2)
   std::memcpy(&m, &mantissaBits, sizeof m);
-  // log2(m) = 2 atanh(s) / ln 2 with s = (m - 1) / (m + 1) in [0, 1/3): odd series to s^11.
-  const vf8 s = (m - splat(1.0f)) / (m + splat(1.0f));
-  const vf8 s2 = s * s;
-  vf8 p = splat(2.0f / 11.0f);
-  p = p * s2 + splat(2.0f / 9.0f);
-  p = p * s2 + splat(2.0f / 7.0f);
-  p = p * s2 + splat(2.0f / 5.0f);
-  p = p * s2 + splat(2.0f / 3.0f);
-  p = p * s2 + splat(2.0f);
-  const vf8 r = p * s * splat(1.4426950408889634f) + __builtin_convertvector(exponent, vf8);
+  const vf8 t = m - splat(1.0f);
+  vf8 p = splat(0.014778318f);
+  p = p * t + splat(-0.0768473042f);
+  p = p * t + splat(0.190418857f);
+  p = p * t + splat(-0.323114572f);
+  p = p * t + splat(0.472499041f);
+  p = p * t + splat(-0.72038653f);
+  p = p * t + splat(1.44265211f);
+  p = p * t + splat(3.19753514e-07f);
+  const vf8 r = p + __builtin_convertvector(exponent, vf8);
   return select(a > splat(0.0f), r, splat(-INFINITY));
 }
 
