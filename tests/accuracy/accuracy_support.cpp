@@ -199,7 +199,7 @@ void FloatPath::setRoomFromModel(std::size_t model, const Mat4d& roomFromModel) 
 }
 
 void FloatPath::build(const ViewSpec& view) {
-  mSceneDraws->build(view, mDraws);
+  mSceneDraws->build(view, mDraws, DrawCulling{false, false});
   if (mDraws.size() != mScene->instances.size()) throw std::logic_error("SceneDraws dropped a probe instance");
   mClipFromEye = rasterView(view, 1, 1, raster::Lights{}, Vec4f(0, 0, 0, 1)).clipFromEye;
 }
