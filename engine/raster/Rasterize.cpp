@@ -476,25 +476,37 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
   }
   const int blockX0 = r.x0 - r.x0 % BLOCK_SIZE;
   const int blockY0 = r.y0 - r.y0 % BLOCK_SIZE;
+  // Trivial reject / accept per whole 8x8 block (a superset of the clipped part, so both stay
+  // conservative), with the block-corner offsets of each edge precomputed; edge values stepped
+  // from block to block.
+  int64_t eRow[3], hiOff[3], loOff[3];
+  for (int k = 0; k < 3; ++k) {
+    eRow[k] = t.edgeC[k] + int64_t(blockX0 - t.originX) * t.edgeA[k] + int64_t(blockY0 - t.originY) * t.edgeB[k];
+    const int64_t ax = t.edgeA[k] * (BLOCK_SIZE - 1), by = t.edgeB[k] * (BLOCK_SIZE - 1);
+    hiOff[k] = (ax > 0 ? ax : 0) + (by > 0 ? by : 0) + reachTerm[k];
+    loOff[k] = (ax < 0 ? ax : 0) + (by < 0 ? by : 0) - reachTerm[k];
+  }
   for (int by = blockY0; by < r.y1; by += BLOCK_SIZE) {
     const int y0 = by > r.y0 ? by : r.y0;
     const int y1 = by + BLOCK_SIZE < r.y1 ? by + BLOCK_SIZE : r.y1;
+    int64_t eBlock[3] = {eRow[0], eRow[1], eRow[2]};
+    for (int k = 0; k < 3; ++k) eRow[k] += BLOCK_SIZE * t.edgeB[k];
     for (int bx = blockX0; bx < r.x1; bx += BLOCK_SIZE) {
       const int x0 = bx > r.x0 ? bx : r.x0;
       const int x1 = bx + BLOCK_SIZE < r.x1 ? bx + BLOCK_SIZE : r.x1;
-      // Edge values at the centre of pixel (bx, y0); the block's lanes are bx .. bx+7.
-      int64_t e[3];
-      bool reject = false, accept = true, fits = true;
+      bool reject = false, accept = true, fits = t.small;
+      int64_t e[3];  // at the centre of pixel (bx, y0); the block's lanes are bx .. bx+7
       for (int k = 0; k < 3; ++k) {
-        e[k] = t.edgeC[k] + int64_t(bx - t.originX) * t.edgeA[k] + int64_t(y0 - t.originY) * t.edgeB[k];
-        const int64_t ax = t.edgeA[k] * int64_t(x0 - bx), bxEnd = t.edgeA[k] * int64_t(x1 - 1 - bx);
-        const int64_t dy = t.edgeB[k] * int64_t(y1 - 1 - y0);
-        const int64_t lo = e[k] + (ax < bxEnd ? ax : bxEnd) + (dy < 0 ? dy : 0) - reachTerm[k];
-        const int64_t hi = e[k] + (ax > bxEnd ? ax : bxEnd) + (dy > 0 ? dy : 0) + reachTerm[k];
-        reject |= hi < 0;
-        accept &= lo >= 0;
-        fits &= absI(e[k]) + 8 * (absI(t.edgeA[k]) + absI(t.edgeB[k])) + reachTerm[k] < (int64_t(1) << 30);
+        reject |= eBlock[k] + hiOff[k] < 0;
+        accept &= eBlock[k] + loOff[k] >= 0;
+        e[k] = eBlock[k] + int64_t(y0 - by) * t.edgeB[k];
       }
+      if (!fits) {
+        fits = true;
+        for (int k = 0; k < 3; ++k)
+          fits &= absI(eBlock[k]) + 8 * (absI(t.edgeA[k]) + absI(t.edgeB[k])) + reachTerm[k] < (int64_t(1) << 30);
+      }
+      for (int k = 0; k < 3; ++k) eBlock[k] += BLOCK_SIZE * t.edgeA[k];
       if (reject) continue;
       const int block = ((by - tile.rect.y0) / BLOCK_SIZE) * (TILE_SIZE / BLOCK_SIZE) + (bx - tile.rect.x0) / BLOCK_SIZE;
       if (!c.coverage && zMax <= buf.blockMin[block]) {
