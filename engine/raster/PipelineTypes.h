@@ -45,6 +45,7 @@ struct TransformedVertex {
   uint32_t outcode = 0;     // OutcodeBit set
   int32_t sx = 0, sy = 0;   // snapped pixel position, 1/SUBPIXEL_ONE px (pixel (0,0) top-left)
   double px = 0, py = 0;    // unsnapped pixel position (interpolation planes use the true geometry)
+  double invW = 0, depth = 0;  // 1 / w and z / w (reversed-Z depth), double
 };
 
 // A vertex inside the clipper and triangle set-up (double: intersections must be reproducible).

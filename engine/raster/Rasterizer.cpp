@@ -356,8 +356,7 @@ public:
       SetupVertex sv[3];
       for (int i = 0; i < 3; ++i) {
         packVaryings(*in[i], va[i]);
-        sv[i] = SetupVertex{in[i]->sx, in[i]->sy, in[i]->px, in[i]->py, 1.0 / double(in[i]->clip.w),
-                            double(in[i]->clip.z) / double(in[i]->clip.w), va[i]};
+        sv[i] = SetupVertex{in[i]->sx, in[i]->sy, in[i]->px, in[i]->py, in[i]->invW, in[i]->depth, va[i]};
       }
       if (mState.flatNormals) flatNormal(a, b, c, va);
       // Facing from the snapped area, like the coverage itself.

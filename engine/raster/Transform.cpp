@@ -59,6 +59,8 @@ bool transformVertices(const DrawItem& draw, const ViewConstants& view, uint32_t
       pixelFromClip(clip.x, clip.y, clip.w, view, v.px, v.py);
       v.sx = int32_t(std::nearbyint(v.px * double(SUBPIXEL_ONE)));
       v.sy = int32_t(std::nearbyint(v.py * double(SUBPIXEL_ONE)));
+      v.invW = 1.0 / double(clip.w);
+      v.depth = double(clip.z) / double(clip.w);
     }
   }
   return ok;
