@@ -599,6 +599,14 @@ struct Rasterizer::Pool {
   std::vector<std::unique_ptr<ViewWork>> views;
   size_t viewCount = 0;
   std::atomic<size_t> viewsDone{0};
+  // Bumped whenever new jobs appear (a phase opens, a view finishes): a worker that finds no job
+  // sleeps on it (futex) instead of spinning, which would take the core from its SMT sibling.
+  std::atomic<uint32_t> epoch{0};
+
+  void announce() noexcept {
+    epoch.fetch_add(1, std::memory_order_acq_rel);
+    epoch.notify_all();
+  }
 
   void open(ViewWork& v, uint32_t phase) noexcept {
     while (phase < DONE && v.jobCount[phase] == 0) ++phase;
@@ -606,10 +614,13 @@ struct Rasterizer::Pool {
       v.finish();
       v.state.store(uint64_t(DONE) << 32, std::memory_order_release);
       viewsDone.fetch_add(1, std::memory_order_acq_rel);
+      announce();
       return;
     }
     v.remaining.store(v.jobCount[phase], std::memory_order_relaxed);
     v.state.store(uint64_t(phase) << 32, std::memory_order_release);
+    // One job is taken by this thread right away; wake the others only when there are more.
+    if (v.jobCount[phase] > 1) announce();
   }
 
   void run(ViewWork& v, uint32_t phase, uint32_t index) noexcept {
@@ -653,6 +664,7 @@ struct Rasterizer::Pool {
   void work() noexcept {
     size_t first = 0;
     while (viewsDone.load(std::memory_order_acquire) < viewCount) {
+      const uint32_t seenEpoch = epoch.load(std::memory_order_acquire);
       bool ran = false;
       for (size_t i = first; i < viewCount && !ran; ++i) {
         ViewWork& v = *views[i];
@@ -670,7 +682,7 @@ struct Rasterizer::Pool {
         if (v.remaining.fetch_sub(1, std::memory_order_acq_rel) == 1) open(v, phase + 1);
         ran = true;
       }
-      if (!ran) std::this_thread::yield();
+      if (!ran && viewsDone.load(std::memory_order_acquire) < viewCount) epoch.wait(seenEpoch, std::memory_order_acquire);
     }
   }
 
