@@ -46,11 +46,14 @@ struct TextureView {
 //   Flat:    one colour per triangle: lighting at the centroid with the face normal
 //   Gouraud: lighting at the three vertices, colour interpolated perspective-correctly
 //   Phong:   per-pixel Blinn-Phong with the interpolated, renormalized normal
-// A base-colour texture modulates the lit colour per pixel in every model.
+// Textures: Flat and Gouraud multiply the lit colour by the texel per pixel (OpenGL's
+// GL_MODULATE, specular included); Phong multiplies the base colour before lighting (the
+// specular highlight stays untextured).
 enum class ShadingModel : uint8_t { Flat, Gouraud, Phong };
 
 // glTF alphaMode: Opaque ignores alpha; Mask discards fragments with alpha < alphaCutoff; Blend
-// draws after every opaque draw, draws sorted back to front, "over" in linear light, no depth write.
+// draws after every opaque draw, draws sorted back to front, "over" in linear light; blended
+// fragments write neither depth nor id (Target::id keeps the opaque surface behind them).
 enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
 
 struct Material {
@@ -165,8 +168,9 @@ struct Stats {
   uint64_t tilesCovered = 0;         // tiles at least one triangle was binned to
   uint64_t tilesEmpty = 0;           // tiles nothing covers: cleared only (no raster, no resolve)
   uint64_t blocksOccluded = 0;       // 8x8 blocks skipped by the hierarchical (min/max) depth test
-  // Thread time per stage, nanoseconds, summed over threads (measured per chunk and per tile,
-  // so cheap): transform + cull + clip + set-up + binning; rasterize + depth + shade; resolve
+  // Time per stage, nanoseconds: wall-clock intervals around each job, summed over threads (so
+  // cheap to take; under load they include time a thread was preempted and can exceed process
+  // CPU time): transform + cull + clip + set-up + binning; rasterize + depth + shade; resolve
   // (sample resolve, sRGB output, clears of empty tiles).
   uint64_t nsFrontEnd = 0;
   uint64_t nsRaster = 0;
