@@ -426,7 +426,7 @@ TEST(SceneDrawsCulling, KeepsEveryVisibleFrontFacingTriangleOfMirroredInstances)
 
 TEST(SceneDrawsCulling, KeepsEveryVisibleFrontFacingTriangleOf2CylinderEngine) {
   const Scene* engine = engineScene();
-  if (!engine) GTEST_SKIP() << ENGINE_GLB << " not installed";
+  ASSERT_NE(engine, nullptr) << ENGINE_GLB << " is missing (scripts/install-deps.sh installs assimp-testmodels)";
   const CullCounts c = bruteForce(*engine, caveViews(0, 13, 3));
   EXPECT_LT(c.kept, c.total / 2);
 }
@@ -478,7 +478,7 @@ TEST(SceneDrawsCulling, ImagesAndIdsAreBitIdenticalToTheWholeSceneMirroredInstan
 
 TEST(SceneDrawsCulling, ImagesAndIdsAreBitIdenticalToTheWholeScene2CylinderEngine) {
   const Scene* engine = engineScene();
-  if (!engine) GTEST_SKIP() << ENGINE_GLB << " not installed";
+  ASSERT_NE(engine, nullptr) << ENGINE_GLB << " is missing (scripts/install-deps.sh installs assimp-testmodels)";
   // The default head (four walls, two eyes) and an eye inside the model.
   std::vector<ViewSpec> views = caveViews(0, 23, 0);
   const std::vector<ViewSpec> inside = caveViews(0, 24, 3);
