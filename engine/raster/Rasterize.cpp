@@ -149,21 +149,10 @@ void shadeLanes(const TriangleInTile& c, vf8 fx, vf8 fy, uint32_t active, Shaded
   }
 }
 
-// sRGB8 to linear, exact table.
-struct DecodeTable {
-  float v[256];
-  DecodeTable() {
-    for (int i = 0; i < 256; ++i) {
-      const double s = i / 255.0;
-      v[i] = float(s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
-    }
-  }
-};
-const DecodeTable DECODE;
 
 uint32_t blendOver(uint32_t dst, const vf8 rgba[4], int j) noexcept {
   const float a = rgba[3][j] < 0.0f ? 0.0f : (rgba[3][j] > 1.0f ? 1.0f : rgba[3][j]);
-  const float dr = DECODE.v[dst & 0xFF], dg = DECODE.v[(dst >> 8) & 0xFF], db = DECODE.v[(dst >> 16) & 0xFF];
+  const float dr = decodeSrgb8(uint8_t(dst)), dg = decodeSrgb8(uint8_t(dst >> 8)), db = decodeSrgb8(uint8_t(dst >> 16));
   const float da = float(dst >> 24) / 255.0f;
   return packSrgba8(Vec4f(rgba[0][j] * a + dr * (1.0f - a), rgba[1][j] * a + dg * (1.0f - a),
                           rgba[2][j] * a + db * (1.0f - a), a + da * (1.0f - a)));

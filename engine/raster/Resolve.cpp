@@ -9,21 +9,6 @@
 
 namespace cavern::raster {
 
-namespace {
-
-struct Srgb8Decode {
-  float v[256];
-  Srgb8Decode() {
-    for (int i = 0; i < 256; ++i) {
-      const double s = i / 255.0;
-      v[i] = float(s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
-    }
-  }
-};
-const Srgb8Decode SRGB_DECODE;
-
-}  // namespace
-
 void clearTileBuffers(const ViewConstants& view, uint32_t clearColour, const PixelRect& rect,
                       TileBuffers& b) noexcept {
   const int S = view.samples;
@@ -58,9 +43,9 @@ void resolveTile(const ViewConstants& view, const PixelRect& rect, const TileBuf
         float r = 0, g = 0, bl = 0, a = 0;
         for (int s = 0; s < S; ++s) {
           const uint32_t c = b.colour[size_t(s) * TILE_PIXELS + local + size_t(x)];
-          r += SRGB_DECODE.v[c & 0xFF];
-          g += SRGB_DECODE.v[(c >> 8) & 0xFF];
-          bl += SRGB_DECODE.v[(c >> 16) & 0xFF];
+          r += decodeSrgb8(uint8_t(c));
+          g += decodeSrgb8(uint8_t(c >> 8));
+          bl += decodeSrgb8(uint8_t(c >> 16));
           a += float(c >> 24);
         }
         const float inv = 1.0f / float(S);

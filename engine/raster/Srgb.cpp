@@ -53,6 +53,23 @@ const std::array<int32_t, GUESS_COUNT> GUESSES = makeGuesses();
 
 }  // namespace
 
+namespace {
+
+std::array<float, 256> makeDecode() {
+  std::array<float, 256> d{};
+  for (int i = 0; i < 256; ++i) {
+    const double c = i / 255.0;
+    d[size_t(i)] = float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+  }
+  return d;
+}
+
+const std::array<float, 256> DECODE = makeDecode();
+
+}  // namespace
+
+float decodeSrgb8(uint8_t c) noexcept { return DECODE[c]; }
+
 uint8_t encodeSrgb8(float linear) noexcept {
   if (!(linear >= std::bit_cast<float>(LOWEST_BITS))) return 0;  // also NaN
   if (linear >= 1.0f) return 255;

@@ -10,6 +10,9 @@ namespace cavern::raster {
 // round(255 * srgb(clamp(linear, 0, 1))); NaN encodes as 0.
 uint8_t encodeSrgb8(float linear) noexcept;
 
+// The linear value of sRGB code c (exact curve, table lookup).
+float decodeSrgb8(uint8_t c) noexcept;
+
 // R, G, B sRGB-encoded, alpha linear (round(255 a)); R in the low byte.
 uint32_t packSrgba8(const Vec4f& linear) noexcept;
 
