@@ -238,7 +238,10 @@ void flush(const TriangleInTile& c, FragmentQueue& queue, TileContext& tile, flo
 
 // The per-(triangle, tile) constants of the row loop and of shading.
 template <int S>
-void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const TileContext& tile, TriangleInTile& c) noexcept {
+// shading false: only what coverage and the depth test need (the deferred raster pass; the
+// shading constants are prepared again when the tile's visible pixels are shaded).
+void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const TileContext& tile, TriangleInTile& c,
+                           bool shading = true) noexcept {
   const ViewConstants& view = *tile.view;
   c.t = &t;
   c.d = &d;
@@ -251,23 +254,21 @@ void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const Ti
   // Unlit materials need no special case: lightSurface8 and lightTriangle return the base colour.
   c.phong = d.shading == ShadingModel::Phong;
   c.flatColour = d.shading == ShadingModel::Flat;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 3; ++k)
     for (int s = 0; s < S; ++s)
       c.sampleOffset[k][s] = t.edgeSubA[k] * view.sampleSubX[s] + t.edgeSubB[k] * view.sampleSubY[s];
-    c.qDx[k] = float(t.q[k][1]);
-  }
   c.depthDx = float(t.depth[1]);
-  {
-    const double tx = double(tile.rect.x0 - t.originX), ty = double(tile.rect.y0 - t.originY);
-    for (int k = 0; k < 3; ++k) {
-      c.qTile[k] = float(t.q[k][0] + t.q[k][1] * tx + t.q[k][2] * ty);
-      c.qTileDy[k] = float(t.q[k][2]);
-    }
-    c.zTile = float(t.depth[0] + t.depth[1] * tx + t.depth[2] * ty);
-    c.zTileDy = float(t.depth[2]);
-  }
   for (int s = 0; s < S; ++s)
     c.depthOffset[s] = float(t.depth[1] * view.sampleX[s] + t.depth[2] * view.sampleY[s]);
+  const double tx = double(tile.rect.x0 - t.originX), ty = double(tile.rect.y0 - t.originY);
+  c.zTile = float(t.depth[0] + t.depth[1] * tx + t.depth[2] * ty);
+  c.zTileDy = float(t.depth[2]);
+  if (!shading) return;
+  for (int k = 0; k < 3; ++k) {
+    c.qDx[k] = float(t.q[k][1]);
+    c.qTile[k] = float(t.q[k][0] + t.q[k][1] * tx + t.q[k][2] * ty);
+    c.qTileDy[k] = float(t.q[k][2]);
+  }
   if (c.textured) {
     c.nuDx = c.nuDy = c.nvDx = c.nvDy = c.dDx = c.dDy = 0.0f;
     for (int k = 0; k < 3; ++k) {
@@ -280,7 +281,6 @@ void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const Ti
       c.dDy += float(t.q[k][2]);
     }
   }
-
 }
 
 // The body, specialized per sample count so its per-sample arrays live in registers. Deferred
@@ -293,7 +293,7 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
   TileBuffers& buf = *tile.buffers;
 
   TriangleInTile c;
-  prepareTriangleInTile<S>(t, d, tile, c);
+  prepareTriangleInTile<S>(t, d, tile, c, !Deferred);
   int64_t reachTerm[3];
   for (int k = 0; k < 3; ++k)
     reachTerm[k] = (absI(t.edgeSubA[k]) + absI(t.edgeSubB[k])) * int64_t(view.sampleReach);
