@@ -180,8 +180,8 @@ void flush(const TriangleInTile& c, FragmentQueue& queue, TileContext& tile, flo
   std::memcpy(&index16, queue.index, sizeof index16);
   const vi8 index = __builtin_convertvector(index16, vi8);
   const vf8 fx = __builtin_convertvector(index & (TILE_SIZE - 1), vf8);
-  const vf8 fy = __builtin_convertvector(index >> 6, vf8);
-  static_assert(TILE_SIZE == 64, "fy = index >> 6");
+  static_assert((TILE_SIZE & (TILE_SIZE - 1)) == 0 && TILE_PIXELS <= 65536, "fy = index >> log2(TILE_SIZE)");
+  const vf8 fy = __builtin_convertvector(index >> std::countr_zero(unsigned(TILE_SIZE)), vf8);
   const uint32_t active = (1u << n) - 1u;
   Shaded sh;
   shadeLanes(c, fx, fy, active, sh);
