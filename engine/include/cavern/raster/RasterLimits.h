@@ -24,7 +24,8 @@ inline constexpr int BLOCK_SIZE = 8;
 
 // Tile size for binning and threading: a tile's depth and colour (64 x 64 x 4 B = 16 KB each at
 // one sample) stay in L1/L2 while its triangles are rasterized; 1024 x 768 is 16 x 12 tiles, a
-// few dozen tiles per worker, enough to balance two to eight threads.
+// few dozen tiles per worker, enough to balance two to eight threads. (128 measured on the
+// 2CylinderEngine CAVE frame: 1 % fewer instructions, the same frame time.)
 inline constexpr int TILE_SIZE = 64;
 inline constexpr int TILE_PIXELS = TILE_SIZE * TILE_SIZE;
 inline constexpr int TILE_BLOCKS = (TILE_SIZE / BLOCK_SIZE) * (TILE_SIZE / BLOCK_SIZE);
