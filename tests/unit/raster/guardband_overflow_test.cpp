@@ -9,11 +9,10 @@
 #include <string>
 
 #include "RasterTestUtil.h"
+#include "UnionReference.h"
 
 namespace rastertest {
 namespace {
-
-using Loop = std::vector<IPoint>;
 
 // Per-pixel tallies of a comparison with a reference, and where it first went wrong.
 struct Mismatch {
@@ -30,40 +29,6 @@ struct Mismatch {
       }
     }
   }
-};
-
-// Whether lattice point p lies in the union of `loops` (even-odd) by the top-left rule: p is
-// covered iff p + (d, d^2) is inside for every small enough d > 0 (fillrule_conformance_test
-// checks this form against triangleCovers). p may be a vertex. Evaluated a row at a time: only
-// the edges crossing the row's line are looked at per point.
-class UnionRows {
-public:
-  explicit UnionRows(const std::vector<Loop>& loops) : mLoops(loops) {}
-  void row(int64_t y) {
-    mY = y;
-    mEdges.clear();
-    for (const Loop& loop : mLoops)
-      for (size_t i = 0, n = loop.size(); i < n; ++i) {
-        const IPoint a = loop[i], b = loop[(i + 1) % n];
-        // The line at y + d^2 crosses edge (a, b) iff exactly one end has its y <= y.
-        if ((a.y <= y) != (b.y <= y)) mEdges.push_back({a, b});
-      }
-  }
-  bool covers(int64_t x) const {
-    bool inside = false;
-    for (const auto& [a, b] : mEdges) {
-      // It crosses right of the shifted point iff the edge's x at y exceeds x (an edge through
-      // the point is at x + O(d^2) there: left of x + d). num = (xEdge - x) (b.y - a.y).
-      const int64_t num = (a.x - x) * (b.y - a.y) + (mY - a.y) * (b.x - a.x);
-      if (b.y > a.y ? num > 0 : num < 0) inside = !inside;
-    }
-    return inside;
-  }
-
-private:
-  std::vector<Loop> mLoops;
-  std::vector<std::pair<IPoint, IPoint>> mEdges;
-  int64_t mY = 0;
 };
 
 // Counts every wrong pixel of t against the union of `loops`.
