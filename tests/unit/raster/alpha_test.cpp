@@ -7,29 +7,10 @@
 #include <array>
 
 #include "RasterTestUtil.h"
+#include "SrgbReference.h"
 
 namespace rastertest {
 namespace {
-
-using Rgb = std::array<double, 3>;
-
-double srgbEncode(double c) {
-  c = std::clamp(c, 0.0, 1.0);
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
-int srgbByte(double linear) { return int(std::lround(255.0 * srgbEncode(linear))); }
-int channel(uint32_t rgba, int c) { return int((rgba >> (8 * c)) & 0xFFu); }
-
-int codeDiff(uint32_t got, const Rgb& want) {
-  int worst = 0;
-  for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(channel(got, c) - srgbByte(want[c])));
-  return worst;
-}
-int codeDiff(const Rgb& a, const Rgb& b) {
-  int worst = 0;
-  for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(srgbByte(a[c]) - srgbByte(b[c])));
-  return worst;
-}
 
 constexpr int W = 80, H = 64;
 constexpr double NEAR_PLANE = 0.1;

@@ -8,27 +8,11 @@
 #include <set>
 
 #include "RasterTestUtil.h"
+#include "SrgbReference.h"
 #include "cavern/raster/SamplePattern.h"
 
 namespace rastertest {
 namespace {
-
-using Rgb = std::array<double, 3>;
-
-double srgbEncode(double c) {
-  c = std::clamp(c, 0.0, 1.0);
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
-double srgbDecode(double s) { return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4); }
-int srgbByte(double linear) { return int(std::lround(255.0 * srgbEncode(linear))); }
-int channel(uint32_t rgba, int c) { return int((rgba >> (8 * c)) & 0xFFu); }
-double linearOf(uint32_t rgba, int c) { return srgbDecode(channel(rgba, c) / 255.0); }
-
-int codeDiff(uint32_t got, const Rgb& want) {
-  int worst = 0;
-  for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(channel(got, c) - srgbByte(want[c])));
-  return worst;
-}
 
 constexpr double NEAR_PLANE = 0.1;
 

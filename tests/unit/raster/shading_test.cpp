@@ -3,17 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "RasterTestUtil.h"
+#include "SrgbReference.h"
 
 namespace rastertest {
 namespace {
-
-double srgbEncode(double c) {
-  c = std::clamp(c, 0.0, 1.0);
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
-int srgbByte(double linear) { return int(std::lround(255.0 * srgbEncode(linear))); }
-
-int channel(uint32_t rgba, int c) { return int((rgba >> (8 * c)) & 0xFFu); }
 
 // A quad facing the eye (normal towards it, counter-clockwise) through the given corners.
 Mesh quad(D3 origin, D3 e1, D3 e2, bool withNormals) {
