@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "SphereMesh.h"
 #include "cavern/frame/Clusters.h"
 
 namespace cavern {
@@ -45,26 +46,7 @@ Mesh sheet(int n, float bump, uint64_t seed) {
   return m;
 }
 
-// A closed UV sphere of radius r (counter-clockwise seen from outside).
-Mesh sphere(int slices, int stacks, float r) {
-  Mesh m;
-  for (int j = 0; j <= stacks; ++j)
-    for (int i = 0; i <= slices; ++i) {
-      const double theta = 3.14159265358979 * j / stacks, phi = 2 * 3.14159265358979 * i / slices;
-      const Vec3f n(float(std::sin(theta) * std::cos(phi)), float(std::cos(theta)), float(std::sin(theta) * std::sin(phi)));
-      const Vec3f p = r * n;
-      m.positions.insert(m.positions.end(), {p.x, p.y, p.z});
-      m.normals.insert(m.normals.end(), {n.x, n.y, n.z});
-      m.bounds.extend(Vec3d(p));
-    }
-  for (int j = 0; j < stacks; ++j)
-    for (int i = 0; i < slices; ++i) {
-      const uint32_t a = j * (slices + 1) + i, b = a + 1, c = a + slices + 1, d = c + 1;
-      if (j > 0) m.indices.insert(m.indices.end(), {a, b, c});
-      if (j + 1 < stacks) m.indices.insert(m.indices.end(), {b, d, c});
-    }
-  return m;
-}
+Mesh sphere(int slices, int stacks, float r) { return frametest::uvSphere(slices, stacks, r); }
 
 TEST(Clusters, CoverEveryTriangleInOrderWithTheMeshsOwnVertexData) {
   const Mesh m = sheet(40, 0.1f, 1);  // 3200 triangles

@@ -12,6 +12,7 @@
 #include <memory>
 #include <random>
 
+#include "SphereMesh.h"
 #include "cavern/display/DisplayConfig.h"
 #include "cavern/display/Projection.h"
 #include "cavern/frame/SceneDraws.h"
@@ -336,24 +337,9 @@ void checkAgainstBruteForce(const Scene& scene, const SceneDraws& draws, const V
 
 // A closed UV sphere of radius r, counter-clockwise seen from outside, with normals.
 Mesh sphereMesh(int slices, int stacks, float r, int material) {
-  Mesh m;
+  Mesh m = frametest::uvSphere(slices, stacks, r);
   m.name = "sphere";
   m.material = material;
-  for (int j = 0; j <= stacks; ++j)
-    for (int i = 0; i <= slices; ++i) {
-      const double theta = 3.14159265358979 * j / stacks, phi = 2 * 3.14159265358979 * i / slices;
-      const Vec3f n(float(std::sin(theta) * std::cos(phi)), float(std::cos(theta)), float(std::sin(theta) * std::sin(phi)));
-      const Vec3f p = r * n;
-      m.positions.insert(m.positions.end(), {p.x, p.y, p.z});
-      m.normals.insert(m.normals.end(), {n.x, n.y, n.z});
-      m.bounds.extend(Vec3d(p));
-    }
-  for (int j = 0; j < stacks; ++j)
-    for (int i = 0; i < slices; ++i) {
-      const uint32_t a = j * (slices + 1) + i, b = a + 1, c = a + slices + 1, d = c + 1;
-      if (j > 0) m.indices.insert(m.indices.end(), {a, b, c});
-      if (j + 1 < stacks) m.indices.insert(m.indices.end(), {b, d, c});
-    }
   return m;
 }
 
