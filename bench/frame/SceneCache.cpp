@@ -26,6 +26,8 @@ struct Writer {
     pod(uint64_t(s.size()));
     out.write(s.data(), std::streamsize(s.size()));
   }
+  // The element count of a list whose elements follow one by one.
+  template <class T> void count(const std::vector<T>& v) { pod(uint64_t(v.size())); }
 };
 
 struct Reader {
@@ -46,7 +48,59 @@ struct Reader {
     vec(c);
     s.assign(c.begin(), c.end());
   }
+  template <class T> void count(std::vector<T>& v) {
+    uint64_t n = 0;
+    pod(n);
+    if (n > (uint64_t(1) << 24)) throw std::runtime_error("scene cache: bad count");
+    v.resize(n);
+  }
 };
+
+// The one field order both directions use: io is a Writer (scene const) or a Reader.
+template <class IO, class SceneT> void transfer(IO& io, SceneT& s) {
+  io.str(s.source);
+  io.count(s.meshes);
+  for (auto& m : s.meshes) {
+    io.str(m.name);
+    io.vec(m.positions);
+    io.vec(m.normals);
+    io.vec(m.uvs);
+    io.vec(m.indices);
+    io.pod(m.material);
+    io.pod(m.bounds);
+  }
+  io.count(s.materials);
+  for (auto& m : s.materials) {
+    io.str(m.name);
+    io.pod(m.baseColour);
+    io.pod(m.baseColourTexture);
+    io.pod(m.doubleSided);
+    io.pod(m.unlit);
+    io.pod(m.specular);
+    io.pod(m.shininess);
+  }
+  io.count(s.textures);
+  for (auto& t : s.textures) {
+    io.str(t.name);
+    io.pod(t.width);
+    io.pod(t.height);
+    io.vec(t.texels);
+    io.pod(t.wrapS);
+    io.pod(t.wrapT);
+    io.pod(t.filter);
+    io.pod(t.repeatS);
+    io.pod(t.repeatT);
+  }
+  io.count(s.instances);
+  for (auto& i : s.instances) {
+    io.pod(i.mesh);
+    io.pod(i.roomFromModel);
+    io.pod(i.mirrored);
+    io.pod(i.firstPrimitiveId);
+  }
+  io.pod(s.lights);
+  io.pod(s.background);
+}
 
 }  // namespace
 
@@ -54,103 +108,17 @@ void writeSceneCache(const Scene& s, const std::filesystem::path& file) {
   Writer w{std::ofstream(file, std::ios::binary)};
   if (!w.out) throw std::runtime_error("scene cache: cannot write " + file.string());
   w.pod(MAGIC);
-  w.str(s.source);
-  w.pod(uint64_t(s.meshes.size()));
-  for (const Mesh& m : s.meshes) {
-    w.str(m.name);
-    w.vec(m.positions);
-    w.vec(m.normals);
-    w.vec(m.uvs);
-    w.vec(m.indices);
-    w.pod(m.material);
-    w.pod(m.bounds);
-  }
-  w.pod(uint64_t(s.materials.size()));
-  for (const SceneMaterial& m : s.materials) {
-    w.str(m.name);
-    w.pod(m.baseColour);
-    w.pod(m.baseColourTexture);
-    w.pod(m.doubleSided);
-    w.pod(m.unlit);
-    w.pod(m.specular);
-    w.pod(m.shininess);
-  }
-  w.pod(uint64_t(s.textures.size()));
-  for (const Texture& t : s.textures) {
-    w.str(t.name);
-    w.pod(t.width);
-    w.pod(t.height);
-    w.vec(t.texels);
-    w.pod(t.wrapS);
-    w.pod(t.wrapT);
-    w.pod(t.filter);
-    w.pod(t.repeatS);
-    w.pod(t.repeatT);
-  }
-  w.pod(uint64_t(s.instances.size()));
-  for (const Instance& i : s.instances) {
-    w.pod(i.mesh);
-    w.pod(i.roomFromModel);
-    w.pod(i.mirrored);
-    w.pod(i.firstPrimitiveId);
-  }
-  w.pod(s.lights);
-  w.pod(s.background);
+  transfer(w, s);
 }
 
 Scene readSceneCache(const std::filesystem::path& file) {
   Reader r{std::ifstream(file, std::ios::binary)};
   if (!r.in) throw std::runtime_error("scene cache: cannot read " + file.string());
-  uint64_t magic = 0, n = 0;
+  uint64_t magic = 0;
   r.pod(magic);
   if (magic != MAGIC) throw std::runtime_error("scene cache: " + file.string() + " is not a scene cache");
   Scene s;
-  r.str(s.source);
-  r.pod(n);
-  s.meshes.resize(n);
-  for (Mesh& m : s.meshes) {
-    r.str(m.name);
-    r.vec(m.positions);
-    r.vec(m.normals);
-    r.vec(m.uvs);
-    r.vec(m.indices);
-    r.pod(m.material);
-    r.pod(m.bounds);
-  }
-  r.pod(n);
-  s.materials.resize(n);
-  for (SceneMaterial& m : s.materials) {
-    r.str(m.name);
-    r.pod(m.baseColour);
-    r.pod(m.baseColourTexture);
-    r.pod(m.doubleSided);
-    r.pod(m.unlit);
-    r.pod(m.specular);
-    r.pod(m.shininess);
-  }
-  r.pod(n);
-  s.textures.resize(n);
-  for (Texture& t : s.textures) {
-    r.str(t.name);
-    r.pod(t.width);
-    r.pod(t.height);
-    r.vec(t.texels);
-    r.pod(t.wrapS);
-    r.pod(t.wrapT);
-    r.pod(t.filter);
-    r.pod(t.repeatS);
-    r.pod(t.repeatT);
-  }
-  r.pod(n);
-  s.instances.resize(n);
-  for (Instance& i : s.instances) {
-    r.pod(i.mesh);
-    r.pod(i.roomFromModel);
-    r.pod(i.mirrored);
-    r.pod(i.firstPrimitiveId);
-  }
-  r.pod(s.lights);
-  r.pod(s.background);
+  transfer(r, s);
   return s;
 }
 
