@@ -14,6 +14,7 @@ option(CAVERN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(CAVERN_WERROR "Treat warnings as errors" OFF)
 option(CAVERN_BUILD_TESTS "Build the tests" ON)
 option(CAVERN_BUILD_BENCH "Build the benchmarks" ON)
+option(CAVERN_FUZZ "Also build the libFuzzer targets (clang only; scripts/fuzz.sh)" OFF)
 
 include(cmake/CavernOptions.cmake)
 include(cmake/CavernDependencies.cmake)
@@ -36,6 +37,7 @@ add_subdirectory(cli)
 add_subdirectory(demos)
 if(CAVERN_BUILD_TESTS)
   add_subdirectory(tests)
+  add_subdirectory(fuzz)  # parser fuzz targets; their regression corpora run in ctest
 endif()
 if(CAVERN_BUILD_BENCH AND CAVERN_BUILD_TESTS)
   add_subdirectory(bench)  # uses the test ground truth

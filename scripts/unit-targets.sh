@@ -6,4 +6,5 @@ for d in "$here"/tests/unit/*/; do
   m=$(basename "$d")
   compgen -G "$d*_test.cpp" >/dev/null && targets+=("test_$m")
 done
+targets+=(fuzz_corpora)  # the fuzz regression corpora run under the sanitizers too
 echo "${targets[*]}"

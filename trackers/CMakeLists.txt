@@ -1,5 +1,6 @@
-# trackers/: pose sources (recorded-track replay, devices). Depends on base and math only;
-# never on the rasterizer, the scene or the display modules.
+# trackers/: pose sources (recorded-track replay, HID/USB devices, network trackers, filters and
+# prediction). Depends on base, math, hidapi and libusb only; never on the rasterizer, the scene or
+# the display modules. Folders: replay/, live/ (clock, live source), filter/, hid/, usb/, net/.
 file(GLOB _tracker_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 list(FILTER _tracker_src EXCLUDE REGEX "_test\\.cpp$")
 if(NOT _tracker_src)
@@ -8,4 +9,5 @@ if(NOT _tracker_src)
 endif()
 add_library(cavern_trackers STATIC ${_tracker_src})
 target_include_directories(cavern_trackers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(cavern_trackers PUBLIC cavern_base cavern_math PRIVATE cavern_options)
+target_link_libraries(cavern_trackers PUBLIC cavern_base cavern_math
+  PRIVATE cavern_options PkgConfig::HIDAPI PkgConfig::LIBUSB)

@@ -95,13 +95,15 @@ constexpr double MAX_LENGTH_M = 1e12;
 constexpr int MAX_RESOLUTION = 16384;
 
 const std::vector<std::string_view> ROOT_FIELDS = {"cavern_display", "name", "description", "units", "up",
-                                                   "corner_tolerance_mm", "viewer", "walls"};
+                                                   "corner_tolerance_mm", "viewer", "walls", "outputs",
+                                                   "tracking"};
 const std::vector<std::string_view> VIEWER_FIELDS = {"ipd", "eyes", "sensor_to_head", "tracker_to_room",
                                                      "near", "stereo", "rate_hz", "default_head"};
 const std::vector<std::string_view> EYES_FIELDS = {"left", "right"};
 const std::vector<std::string_view> POSE_FIELDS = {"position", "orientation"};
 const std::vector<std::string_view> WALL_FIELDS = {"name", "output", "resolution", "attached_to", "corners",
-                                                   "center", "width", "height", "heading", "pitch", "roll"};
+                                                   "center", "width", "height", "heading", "pitch", "roll",
+                                                   "lens"};
 const std::vector<std::string_view> CORNER_FIELDS = {"lower_left", "lower_right", "upper_left", "upper_right"};
 const std::vector<std::string_view> CENTRE_ONLY_FIELDS = {"width", "height", "heading", "pitch", "roll"};
 
@@ -204,6 +206,10 @@ public:
     if (walls->items.empty()) fail(walls->line, "/walls", "\"walls\" is empty; give at least one wall");
     for (std::size_t i = 0; i < walls->items.size(); ++i)
       cfg.walls.push_back(readWall(walls->items[i], jsonPointer("/walls", i), cfg));
+    // Optional sections, each read by its own module (outputs: presentation, tracking: filters
+    // and prediction), after the walls so they can refer to them by name.
+    if (const JsonValue* o = root.find("outputs")) cfg.outputs = readOutputsSection(*o, section("/outputs"));
+    if (const JsonValue* t = root.find("tracking")) cfg.tracking = readTrackingSection(*t, section("/tracking"));
     cfg.notes = std::move(mNotes);
     return cfg;
   }
@@ -211,6 +217,10 @@ public:
 private:
   [[noreturn]] void fail(int line, const std::string& path, const std::string& problem) const {
     throw InputError(mFile, line, path, problem);
+  }
+
+  ConfigSectionContext section(const std::string& path) const {
+    return ConfigSectionContext{mFile, path, std::string(mUnit.name)};
   }
 
   static std::string describeValue(const JsonValue& v) {
@@ -522,6 +532,7 @@ private:
     w.screen = checked.screen;
     w.residuals = checked.residuals;
     if (!checked.note.empty()) mNotes.push_back(checked.note);
+    if (const JsonValue* lens = v.find("lens")) w.lens = readLensSection(*lens, section(jsonPointer(path, "lens")));
     return w;
   }
 

@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "cavern/display/LensConfig.h"
+#include "cavern/display/OutputConfig.h"
 #include "cavern/display/Screen.h"
+#include "cavern/display/TrackingConfig.h"
 #include "cavern/display/Viewer.h"
 #include "cavern/math/UpAxis.h"
 
@@ -36,6 +39,7 @@ struct WallConfig {
   bool headAttached = false;  // HMD-style: screen fixed to the head, given in head coordinates
   int pixelWidth = 0;       // pixels across (along screen.right)
   int pixelHeight = 0;      // pixels up (along screen.up)
+  std::optional<LensConfig> lens;  // HMD-style lens pre-warp ("lens"; head-attached walls)
   WallResiduals residuals;
   SourceRef source;
 
@@ -59,6 +63,8 @@ struct DisplayConfig {
   UpAxis up = UpAxis::PosY;      // the room frame's up axis
   ViewerConfig viewer;
   std::vector<WallConfig> walls; // in file order
+  OutputsConfig outputs;         // windows and stereo packing ("outputs"; absent: headless images)
+  TrackingConfig tracking;       // filtering, prediction, staleness ("tracking"; absent: defaults)
   std::vector<std::string> notes;  // repairs and assumptions made while loading, for logs
   std::string description;       // the config's optional free-text description
 

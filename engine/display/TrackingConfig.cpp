@@ -1,0 +1,18 @@
+// Reads the display config's "tracking" section into its typed struct (placeholder: an empty object).
+#include "cavern/display/TrackingConfig.h"
+
+#include "cavern/base/Error.h"
+#include "cavern/base/Json.h"
+
+namespace cavern {
+
+TrackingConfig readTrackingSection(const JsonValue& section, const ConfigSectionContext& where) {
+  if (!section.isObject() || !section.members.empty())
+    throw InputError(where.file, section.line, where.path,
+                     "this version of cavern accepts only an empty object {} here");
+  TrackingConfig c;
+  c.given = true;
+  return c;
+}
+
+}  // namespace cavern
