@@ -1,0 +1,49 @@
+// Pose prediction: extrapolates a (filtered) head pose to a later time from its linear and angular motion.
+#pragma once
+
+#include "cavern/math/Pose.h"
+
+namespace cavern {
+
+enum class PredictionModel { None, ConstantVelocity, ConstantAcceleration };
+
+struct PredictionOptions {
+  PredictionModel model = PredictionModel::ConstantVelocity;
+  double extraHorizon = 0.0;   // seconds added to every horizon (display latency beyond the frame time)
+  double maxHorizon = 0.1;     // seconds: longer horizons are clamped (no wild extrapolation)
+  // The velocity and acceleration estimates: finite differences of the input poses low-passed at
+  // these cutoffs (Hz). Tuned on the MMSys'18 traces (docs/bench/prediction).
+  double velocityCutoff = 25.0;
+  double accelerationCutoff = 5.0;
+  bool useMeasuredAngularVelocity = true;  // trust a gyro's rate (hasAngularVelocity) over differences
+};
+
+struct PoseMotion {
+  Vec3d linearVelocity{0.0};       // m/s, room frame
+  Vec3d linearAcceleration{0.0};   // m/s^2, room frame
+  Vec3d angularVelocity{0.0};      // rad/s, head (body) frame
+  Vec3d angularAcceleration{0.0};  // rad/s^2, head (body) frame
+};
+
+// Tracks the motion of a pose stream (call update with strictly increasing times) and extrapolates.
+class PosePredictor {
+public:
+  explicit PosePredictor(PredictionOptions o = {}) : mOptions(o) {}
+  // measuredAngularVelocity: head-frame gyro rate, or nullptr.
+  void update(const Pose& roomFromHead, double time, const Vec3d* measuredAngularVelocity = nullptr) noexcept;
+  void reset() noexcept { mCount = 0; mMotion = PoseMotion{}; }
+  // The pose at time + horizon (horizon clamped to [0, maxHorizon]): constant velocity
+  // q (x) exp(w h / 2), p + v h; constant acceleration adds the rate and acceleration terms.
+  Pose predict(const Pose& roomFromHead, double horizon) const noexcept;
+  const PoseMotion& motion() const noexcept { return mMotion; }
+  const PredictionOptions& options() const noexcept { return mOptions; }
+
+private:
+  PredictionOptions mOptions;
+  int mCount = 0;
+  double mTime = 0.0;
+  Pose mLast;
+  PoseMotion mMotion;
+};
+
+}  // namespace cavern
