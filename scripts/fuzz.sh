@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (parser libraries only) and fuzzes each for a bounded time.
 #   scripts/fuzz.sh [SECONDS_PER_TARGET (default 60)] [TARGET_NAME...]
+#   scripts/fuzz.sh --runs N [TARGET_NAME...]   N inputs per target from seed 1: deterministic (CI)
 # New findings are written to build/fuzz/findings/<name>/; copy the ones that crashed into
 # fuzz/corpus/<name>/ once fixed, so ctest replays them from then on.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-secs=${1:-60}
-shift || true
+limit=(-max_total_time="${1:-60}")
+if [[ "${1:-}" == "--runs" ]]; then limit=(-runs="$2" -seed=1); shift 2; else shift || true; fi
 command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang (apt-get install clang)" >&2; exit 1; }
 dir="$here/build/fuzz"
 cmake -S "$here" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
@@ -19,7 +20,7 @@ targets=(); for n in "${names[@]}"; do targets+=("fuzz_$n"); done
 cmake --build "$dir" -j "$(nproc)" --target "${targets[@]}"
 for n in "${names[@]}"; do
   mkdir -p "$dir/findings/$n" "$dir/work/$n"
-  echo "==> fuzz_$n for $secs s"
-  "$dir/fuzz/fuzz_$n" -max_total_time="$secs" -artifact_prefix="$dir/findings/$n/" \
+  echo "==> fuzz_$n (${limit[*]})"
+  "$dir/fuzz/fuzz_$n" "${limit[@]}" -artifact_prefix="$dir/findings/$n/" \
     "$dir/work/$n" "$here/fuzz/corpus/$n" 2>&1 | tail -3
 done

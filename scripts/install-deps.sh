@@ -11,7 +11,7 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 
 PACKAGES=(
-  build-essential cmake pkg-config ninja-build git ca-certificates
+  build-essential cmake pkg-config ninja-build git ca-certificates clang libclang-rt-14-dev
   libglm-dev libglfw3-dev libusb-1.0-0-dev libhidapi-dev
   libopenimageio-dev openimageio-tools libtinygltf-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
