@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "cavern/trackers/LiveSource.h"
 #include "cavern/trackers/Measurement.h"
 #include "cavern/trackers/PoseSource.h"
 #include "cavern/trackers/net/TrackerDriver.h"
@@ -51,12 +52,15 @@ std::string trackerSpecHelp();
 std::unique_ptr<TrackerDriver> openTrackerDriver(const TrackerSpec& spec, MeasurementSink& sink);
 
 struct TrackerOpenOptions {
-  // Reserved for the live source's settings (calibration, filter, prediction, staleness) once
-  // cavern/trackers/LiveSource.h is in; defaults are used until then.
+  // The live source's settings (calibration, filter, prediction, staleness, clock). openTracker
+  // overrides `live.body` with the spec's body/sensor when it names one (else body 0 is followed)
+  // and fills `live.name` from the spec when it is left at "live".
+  LiveSourceOptions live;
 };
 
 // A pose source for the spec: replay: gives a ReplaySource (t = seconds from the track's start);
-// the network kinds give a live source fed by their driver, sampled at host times (hostSeconds()).
+// the network kinds give a LiveSource fed by their driver (which it owns and stops first when
+// destroyed), sampled at host times (hostSeconds()).
 // Throws like openTrackerDriver (and InputError for an unreadable replay file).
 std::unique_ptr<PoseSource> openTracker(const TrackerSpec& spec, const TrackerOpenOptions& options = {});
 
