@@ -15,4 +15,5 @@ endif()
 if(CAVERN_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
-find_package(MPI COMPONENTS CXX)
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: no deprecated C++ bindings
+find_package(MPI REQUIRED COMPONENTS CXX)  # Open MPI: walls on several nodes (engine/cluster)

@@ -37,5 +37,9 @@ message(STATUS "cavern rasterizer SIMD path: ${_simd}")
 cavern_module(cavern_frame ${CMAKE_CURRENT_SOURCE_DIR}/frame)
 target_link_libraries(cavern_frame PUBLIC cavern_display cavern_scene cavern_raster)
 
+# cavern_cluster: walls spread over MPI ranks (rank 0's frame state, swap barrier, stats).
+cavern_module(cavern_cluster ${CMAKE_CURRENT_SOURCE_DIR}/cluster)
+target_link_libraries(cavern_cluster PUBLIC cavern_display cavern_math PRIVATE MPI::MPI_CXX)
+
 cavern_module(cavern_present ${CMAKE_CURRENT_SOURCE_DIR}/present)
-target_link_libraries(cavern_present PUBLIC cavern_frame cavern_raster PRIVATE PkgConfig::OIIO)
+target_link_libraries(cavern_present PUBLIC cavern_frame cavern_raster PRIVATE PkgConfig::OIIO glfw $<IF:$<TARGET_EXISTS:OpenGL::GL>,OpenGL::GL,GL>)

@@ -96,7 +96,7 @@ constexpr int MAX_RESOLUTION = 16384;
 
 const std::vector<std::string_view> ROOT_FIELDS = {"cavern_display", "name", "description", "units", "up",
                                                    "corner_tolerance_mm", "viewer", "walls", "outputs",
-                                                   "tracking"};
+                                                   "tracking", "cluster"};
 const std::vector<std::string_view> VIEWER_FIELDS = {"ipd", "eyes", "sensor_to_head", "tracker_to_room",
                                                      "near", "stereo", "rate_hz", "default_head"};
 const std::vector<std::string_view> EYES_FIELDS = {"left", "right"};
@@ -210,6 +210,11 @@ public:
     // and prediction), after the walls so they can refer to them by name.
     if (const JsonValue* o = root.find("outputs")) cfg.outputs = readOutputsSection(*o, section("/outputs"));
     if (const JsonValue* t = root.find("tracking")) cfg.tracking = readTrackingSection(*t, section("/tracking"));
+    if (const JsonValue* c = root.find("cluster")) {
+      std::vector<std::string> names;
+      for (const WallConfig& w : cfg.walls) names.push_back(w.name);
+      cfg.cluster = readClusterSection(*c, section("/cluster"), names);
+    }
     cfg.notes = std::move(mNotes);
     return cfg;
   }

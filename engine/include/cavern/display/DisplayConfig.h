@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cavern/display/ClusterConfig.h"
 #include "cavern/display/LensConfig.h"
 #include "cavern/display/OutputConfig.h"
 #include "cavern/display/Screen.h"
@@ -65,6 +66,7 @@ struct DisplayConfig {
   std::vector<WallConfig> walls; // in file order
   OutputsConfig outputs;         // windows and stereo packing ("outputs"; absent: headless images)
   TrackingConfig tracking;       // filtering, prediction, staleness ("tracking"; absent: defaults)
+  ClusterConfig cluster;         // which MPI rank renders which wall ("cluster"; absent: even spread)
   std::vector<std::string> notes;  // repairs and assumptions made while loading, for logs
   std::string description;       // the config's optional free-text description
 

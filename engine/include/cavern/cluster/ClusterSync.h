@@ -1,0 +1,71 @@
+// Per-frame synchronisation of a cluster: rank 0's frame state to all, a software swap barrier, stats to rank 0.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "cavern/cluster/MpiSession.h"
+#include "cavern/math/Pose.h"
+
+namespace cavern {
+
+// Everything rank 0 decides for one frame and every rank needs to render it identically. Sent as
+// bytes: every node of a cluster runs the same build on the same architecture (the rasterizer's
+// SIMD path must match too, or images would not be bit-identical anyway).
+struct ClusterFrameState {
+  int64_t frame = 0;
+  double displayTime = 0.0;        // seconds on the frame clock (replay: frame / rate)
+  double headPosition[3] = {0, 0, 0};          // roomFromHead, metres
+  double headOrientation[4] = {1, 0, 0, 0};    // w, x, y, z
+  double navigation[8] = {0, 0, 0, 1, 0, 0, 0, 1};  // roomFromScene: translation xyz, rotation wxyz, scale
+  uint64_t sceneVersion = 0;       // bumped by rank 0 for every scene change (payload follows)
+  int32_t samples = 1;             // anti-aliasing samples rank 0's degradation chose
+  float resolutionScale = 1.0f;    // resolution scale rank 0's degradation chose
+  uint32_t flags = 0;              // STOP: this is the last frame
+  uint32_t payloadBytes = 0;       // size of the payload broadcast after the state (scene changes)
+
+  static constexpr uint32_t STOP = 1;
+
+  Pose head() const noexcept;
+  void setHead(const Pose& roomFromHead) noexcept;
+};
+
+// One rank's figures for one frame, gathered on rank 0 (summary.json, frames.csv).
+struct RankFrameStats {
+  int64_t frame = 0;
+  double renderMs = 0.0;       // wall clock of this rank's render of its walls
+  double presentMs = 0.0;      // image write or window present after the barrier
+  double barrierWaitMs = 0.0;  // time spent in the swap barrier (a fast rank waits for the slowest)
+  double syncMs = 0.0;         // time spent receiving the frame state
+  int32_t viewsRendered = 0;   // wall x eye views this rank rasterized (only its own walls)
+  int32_t viewsSkipped = 0;    // views it cleared without rasterizing (nothing in the frustum)
+};
+
+class ClusterSync {
+public:
+  // timeoutS: how long any rank may wait for another at a collective before the job is aborted
+  // with a message naming the late rank and its host.
+  ClusterSync(const MpiSession& mpi, double timeoutS);
+
+  // Rank 0 sends `state` and `payload` (resized on the others to state.payloadBytes); the other
+  // ranks receive them. Returns the milliseconds this rank spent.
+  double broadcast(ClusterFrameState& state, std::vector<uint8_t>* payload = nullptr);
+
+  // The software swap barrier before every present: returns when every rank has reached it for
+  // `frame` (milliseconds waited). A rank that has not arrived within the timeout ends the job:
+  // rank 0 names it (and its host); every rank checks that all are at the same frame.
+  // (An MPI barrier is not genlock: the presents that follow still drift by the ranks' present
+  // latency and vsync phase; see the README for NV swap groups.)
+  double swapBarrier(int64_t frame);
+
+  // Rank 0 receives every rank's stats (index = rank); other ranks get an empty vector.
+  std::vector<RankFrameStats> gather(const RankFrameStats& mine);
+
+  const MpiSession& mpi() const noexcept { return *mMpi; }
+
+private:
+  const MpiSession* mMpi;
+  double mTimeoutS;
+};
+
+}  // namespace cavern
