@@ -46,3 +46,5 @@ if(TARGET test_e2e)
   add_dependencies(test_e2e cavern)
   target_link_libraries(test_e2e PRIVATE nlohmann_json::nlohmann_json)
 endif()
+
+add_subdirectory(mpi)  # cluster tests through mpirun
