@@ -16,11 +16,14 @@ struct ClockMapperOptions {
   // Arrival-minus-device delays are reduced to their minimum per bucket (the least-delayed
   // report is nearest the true offset); a line is fitted through the bucket minima of the window
   // (offset + drift * device time). Drift is fitted only once the window spans minDriftSpan.
-  double bucketSeconds = 0.25;
-  std::size_t windowBuckets = 32;     // 8 s of history by default
-  double minDriftSpan = 2.0;          // seconds of device time before the drift is trusted
+  double bucketSeconds = 1.0;
+  std::size_t windowBuckets = 32;     // 32 s of history by default
+  double minDriftSpan = 4.0;          // seconds of device time before the drift is trusted
   double maxDrift = 1e-3;             // |drift| clamp (1000 ppm); real crystals drift < 100 ppm
-  double resyncJump = 0.5;            // seconds: an offset change this large restarts the mapping
+  // Seconds: once settled, a report delayed this much less than the fit says restarts the mapping
+  // at once (the device clock jumped); 8 in a row delayed this much more restart it too (single
+  // late reports are left out of the fit). Before that, the minimum filter absorbs both.
+  double resyncJump = 0.5;
 };
 
 // One device clock. observe() for each report (device time, host arrival time, the device's own
@@ -40,12 +43,13 @@ public:
   double reference() const noexcept { return mReference; }
   // Arrival minus mapped measurement time of the latest report (transport + reported latency): s.
   double lastDelay() const noexcept { return mLastDelay; }
-  uint64_t resyncs() const noexcept { return mResyncs; }
+  uint64_t resyncs() const noexcept { return mResyncs; }  // mappings restarted after a clock jump
   uint64_t wraps() const noexcept { return mWraps; }
   void reset() noexcept;
 
 private:
   double unwrap(double deviceTime) const noexcept;
+  bool settled() const noexcept;  // enough history for the drift fit and for jump detection
   void fit() noexcept;
 
   struct Bucket {
@@ -62,6 +66,7 @@ private:
   double mOffset = 0.0, mDrift = 0.0, mReference = 0.0;
   double mLastDelay = 0.0;
   uint64_t mResyncs = 0, mWraps = 0;
+  int mOutliers = 0;          // consecutive reports far above the fitted delay
 };
 
 }  // namespace cavern

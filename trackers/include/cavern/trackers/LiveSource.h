@@ -83,12 +83,14 @@ private:
   double currentTime() const;
   void drainPending();                       // render thread, takes mQueueMutex briefly
   void accept(const TrackerMeasurement& m);  // one measurement through clock, calibration, filter
+  void rejectHere(const char* why);
   void reanchor();
 
   LiveSourceOptions mOptions;
-  mutable std::mutex mQueueMutex;            // guards mPending, mPendingRejects, mQueueStats
+  mutable std::mutex mQueueMutex;            // guards the four below
   std::vector<TrackerMeasurement> mPending;
-  std::vector<const char*> mPendingRejects;
+  uint64_t mQueueRejected = 0;
+  const char* mQueueLastReject = "";
   uint64_t mQueueDropped = 0;
 
   mutable std::mutex mStateMutex;            // guards everything below (sample() vs stats())
@@ -101,6 +103,7 @@ private:
   double mLastTime = 0.0;                    // host time of the newest accepted measurement
   uint32_t mLastDiscontinuity = 0;
   Pose mLastRaw;                             // calibrated, unfiltered
+  Quatd mLastSensorOrientation{1.0, 0.0, 0.0, 0.0};  // for position-only measurements
   Pose mLastFiltered;
   LiveSourceStats mStats;
 };

@@ -5,7 +5,8 @@
 
 namespace cavern {
 
-// Cutoff fc = minCutoff + beta * |filtered derivative|; alpha = 1 / (1 + 1 / (2 pi fc Te)).
+// The derivative is taken between consecutive raw inputs (as the authors' C++ code does) and
+// low-passed at derivativeCutoff. Cutoff fc = minCutoff + beta * |filtered derivative|; alpha = 1 / (1 + 1 / (2 pi fc Te)).
 // Units: minCutoff and derivativeCutoff in Hz; beta in Hz per (m/s) for positions and in Hz per
 // (rad/s) for orientations. The published defaults (1 Hz, beta 0, 1 Hz) lag far too much for
 // head tracking; cavern's defaults were tuned on the MMSys'18 head traces (docs/bench/prediction).
@@ -37,6 +38,7 @@ private:
   bool mHave = false;
   double mTime = 0.0;
   Vec3d mValue{0.0};
+  Vec3d mRaw{0.0};          // the previous input (the derivative is taken between raw inputs)
   Vec3d mDerivative{0.0};
 };
 
@@ -57,6 +59,7 @@ private:
   bool mHave = false;
   double mTime = 0.0;
   Quatd mValue{1.0, 0.0, 0.0, 0.0};
+  Quatd mRaw{1.0, 0.0, 0.0, 0.0};  // the previous input, sign-aligned
   Vec3d mDerivative{0.0};
 };
 

@@ -31,9 +31,10 @@ public:
   explicit PosePredictor(PredictionOptions o = {}) : mOptions(o) {}
   // measuredAngularVelocity: head-frame gyro rate, or nullptr.
   void update(const Pose& roomFromHead, double time, const Vec3d* measuredAngularVelocity = nullptr) noexcept;
-  void reset() noexcept { mCount = 0; mMotion = PoseMotion{}; }
+  void reset() noexcept { mCount = 0; mMotion = PoseMotion{}; mVelocityLag = mGyroLag = 0.0; }
   // The pose at time + horizon (horizon clamped to [0, maxHorizon]): constant velocity
-  // q (x) exp(w h / 2), p + v h; constant acceleration adds the rate and acceleration terms.
+  // q (x) exp(w h / 2), p + v h; constant acceleration adds a (lag h + h^2 / 2), where lag is how
+  // far the low-passed velocity trails the newest pose (dt / 2 + 1 / (2 pi velocityCutoff)).
   Pose predict(const Pose& roomFromHead, double horizon) const noexcept;
   const PoseMotion& motion() const noexcept { return mMotion; }
   const PredictionOptions& options() const noexcept { return mOptions; }
@@ -44,6 +45,8 @@ private:
   double mTime = 0.0;
   Pose mLast;
   PoseMotion mMotion;
+  double mVelocityLag = 0.0;  // seconds the velocity estimate trails the newest pose
+  double mGyroLag = 0.0;      // the same for the angular velocity (0 with a gyro)
 };
 
 }  // namespace cavern
