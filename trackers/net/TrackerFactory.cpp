@@ -1,16 +1,44 @@
 // openTracker / openTrackerDriver: builds the driver and the pose source a TrackerSpec names.
+#include <string_view>
+
+#include "UdpTrackerDriver.h"
 #include "cavern/base/Error.h"
 #include "cavern/trackers/ReplaySource.h"
 #include "cavern/trackers/TrackerSpec.h"
+#include "cavern/trackers/net/DTrackDecoder.h"
+#include "cavern/trackers/net/OpenTrackDecoder.h"
 
 namespace cavern {
+namespace {
 
-std::unique_ptr<TrackerDriver> openTrackerDriver(const TrackerSpec& spec, MeasurementSink& /*sink*/) {
+std::string udpName(const TrackerSpec& spec, const char* kind) {
+  std::string s = std::string(kind) + " udp " + spec.host + ":" + std::to_string(spec.port);
+  if (spec.body) s += " body " + std::to_string(*spec.body);
+  return s;
+}
+
+}  // namespace
+
+std::unique_ptr<TrackerDriver> openTrackerDriver(const TrackerSpec& spec, MeasurementSink& sink) {
   switch (spec.kind) {
     case TrackerKind::Replay:
     case TrackerKind::Hid:
       throw InputError("tracker spec '" + spec.text + "'", 0, trackerKindName(spec.kind),
                        "not a network driver; open it with openTracker");
+    case TrackerKind::DTrack: {
+      const std::optional<uint32_t> body = spec.body;
+      return std::make_unique<net::UdpTrackerDriver>(
+          udpName(spec, "dtrack"), spec.host, spec.port, spec.timeout, DTRACK_MAX_PACKET,
+          [body](const uint8_t* p, std::size_t n, double t, MeasurementSink& s) {
+            (void)decodeDTrackPacket(std::string_view(reinterpret_cast<const char*>(p), n), t, body, s);
+          },
+          sink);
+    }
+    case TrackerKind::OpenTrack:
+      return std::make_unique<net::UdpTrackerDriver>(
+          udpName(spec, "opentrack"), spec.host, spec.port, spec.timeout, 4096,
+          [](const uint8_t* p, std::size_t n, double t, MeasurementSink& s) { (void)decodeOpenTrackDatagram(p, n, t, s); },
+          sink);
     default: break;
   }
   throw Error(std::string("tracker spec '") + spec.text + "': the " + trackerKindName(spec.kind) +
