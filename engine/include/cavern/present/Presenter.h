@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cavern/display/OutputConfig.h"
 #include "cavern/frame/FrameRenderer.h"
 
 namespace cavern {
@@ -40,6 +41,17 @@ public:
   virtual PresentTiming present(const Frame& frame, uint64_t frameNumber) = 0;
   virtual PresentInput poll() { return {}; }
   virtual std::string describe() const = 0;
+  // Switches the stereo packing at run time, of every output (output < 0) or of one output
+  // (index into its outputs, DisplayConfig::outputs.windows order). A packing an output cannot
+  // show (quad_buffer without a stereo visual) is replaced by that output's fallback. Returns one
+  // line per output changed saying what it shows now (and why, where it fell back).
+  virtual std::string setPacking(StereoPacking packing, int output = -1) {
+    (void)packing;
+    (void)output;
+    return {};
+  }
+  // Exchanges the eyes of every output at run time (alignment mode's "swap eyes").
+  virtual void setSwapEyes(bool swap) { (void)swap; }
 };
 
 }  // namespace cavern
