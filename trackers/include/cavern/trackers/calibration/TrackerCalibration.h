@@ -24,8 +24,8 @@ struct AxisRemap {
   static AxisRemap zUpToYUp() noexcept { return AxisRemap{{0, 2, 1}, {1, 1, -1}}; }
   // Left-handed y-up (Unity: x right, y up, z forward) to right-handed y-up: z' = -z.
   static AxisRemap leftHandedYUp() noexcept { return AxisRemap{{0, 1, 2}, {1, 1, -1}}; }
-  // Left-handed z-up (Unreal: x forward, y right, z up) to y-up right-handed: x' = y, y' = z, z' = x.
-  static AxisRemap leftHandedZUp() noexcept { return AxisRemap{{1, 2, 0}, {1, 1, 1}}; }
+  // Left-handed z-up (Unreal: x forward, y right, z up) to y-up right-handed: x' = y, y' = z, z' = -x.
+  static AxisRemap leftHandedZUp() noexcept { return AxisRemap{{1, 2, 0}, {1, 1, -1}}; }
 
   bool valid() const noexcept;       // a permutation of {0,1,2}, signs +-1
   bool mirrors() const noexcept;     // det M = -1
