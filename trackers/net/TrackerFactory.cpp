@@ -2,6 +2,7 @@
 #include <string_view>
 
 #include "UdpTrackerDriver.h"
+#include "VrpnDriver.h"
 #include "cavern/base/Error.h"
 #include "cavern/trackers/ReplaySource.h"
 #include "cavern/trackers/TrackerSpec.h"
@@ -39,6 +40,8 @@ std::unique_ptr<TrackerDriver> openTrackerDriver(const TrackerSpec& spec, Measur
           udpName(spec, "opentrack"), spec.host, spec.port, spec.timeout, 4096,
           [](const uint8_t* p, std::size_t n, double t, MeasurementSink& s) { (void)decodeOpenTrackDatagram(p, n, t, s); },
           sink);
+    case TrackerKind::Vrpn:
+      return std::make_unique<net::VrpnDriver>(spec.device, spec.host, spec.port, spec.body, spec.timeout, sink);
     default: break;
   }
   throw Error(std::string("tracker spec '") + spec.text + "': the " + trackerKindName(spec.kind) +

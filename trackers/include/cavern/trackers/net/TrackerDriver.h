@@ -11,6 +11,8 @@ struct TrackerDriverStats {
   uint64_t packetsRejected = 0;   // malformed, truncated or unusable ones (each also a sink.reject)
   uint64_t measurements = 0;      // measurements pushed into the sink
   bool connected = false;         // stream-based transports (VRPN): handshake done, peer still there
+  uint64_t connections = 0;       // stream-based transports: connections made (reconnects count)
+  std::string problem;            // the transport's last error ("" when none), for messages
 };
 
 // A driver owns its transport and one receive thread. It starts receiving in its constructor
