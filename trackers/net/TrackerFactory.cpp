@@ -6,6 +6,7 @@
 #include "cavern/base/Error.h"
 #include "cavern/trackers/ReplaySource.h"
 #include "cavern/trackers/TrackerSpec.h"
+#include "cavern/trackers/net/LiveTracker.h"
 #include "cavern/trackers/net/DTrackDecoder.h"
 #include "cavern/trackers/net/OpenTrackDecoder.h"
 
@@ -48,13 +49,18 @@ std::unique_ptr<TrackerDriver> openTrackerDriver(const TrackerSpec& spec, Measur
               " driver is not built yet");
 }
 
-std::unique_ptr<PoseSource> openTracker(const TrackerSpec& spec, const TrackerOpenOptions& /*options*/) {
+std::unique_ptr<PoseSource> openTracker(const TrackerSpec& spec, const TrackerOpenOptions& options) {
   if (spec.kind == TrackerKind::Replay) return std::make_unique<ReplaySource>(loadHeadTrack(spec.device));
-  // ---- hid: HID/USB trackers (helper H): build the HID driver + live source here. ----
+  // ---- hid: HID/USB trackers (helper H's drivers): build the HID driver + a LiveSource here, ----
+  // ---- like the network case below (the driver pushes into the LiveSource).                 ----
   if (spec.kind == TrackerKind::Hid)
-    throw Error("tracker spec '" + spec.text + "': hid: trackers are not built into this cavern yet");
-  throw Error(std::string("tracker spec '") + spec.text + "': the " + trackerKindName(spec.kind) +
-              " driver is not built yet");
+    throw Error("tracker spec '" + spec.text + "': hid: trackers are not wired into openTracker yet");
+  LiveSourceOptions live = options.live;
+  if (spec.body) live.body = *spec.body;
+  if (live.name == "live") live.name = spec.text;
+  auto source = std::make_unique<LiveSource>(std::move(live));
+  auto driver = openTrackerDriver(spec, *source);
+  return std::make_unique<LiveTracker>(std::move(source), std::move(driver));
 }
 
 }  // namespace cavern
