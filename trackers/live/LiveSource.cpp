@@ -11,6 +11,10 @@ namespace cavern {
 namespace {
 
 bool finite(const Vec3d& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const Pose& p) {
+  return finite(p.position) && std::isfinite(p.orientation.w) && std::isfinite(p.orientation.x) &&
+         std::isfinite(p.orientation.y) && std::isfinite(p.orientation.z);
+}
 
 const char* modelName(PredictionModel m) {
   switch (m) {
@@ -109,6 +113,7 @@ void LiveSource::accept(const TrackerMeasurement& m) {
   if (!m.hasOrientation && mHave) trackerFromSensor.orientation = mLastSensorOrientation;
   Pose head = cal.roomFromHead(trackerFromSensor);
   if (!m.hasPosition) head.position = mOptions.roomHeadPositionIfAbsent;
+  if (!finite(head)) return rejectHere("calibrated pose not finite");
   if (m.hasOrientation) mLastSensorOrientation = trackerFromSensor.orientation;
 
   if (mHave) {
@@ -126,6 +131,11 @@ void LiveSource::accept(const TrackerMeasurement& m) {
   if (mOptions.filter.enabled) {
     filtered.position = mPositionFilter.filter(head.position, t);
     filtered.orientation = mOrientationFilter.filter(head.orientation, t);
+    if (!finite(filtered)) {  // overflowing rates (absurd inputs): start again from this sample
+      reanchor();
+      filtered.position = mPositionFilter.filter(head.position, t);
+      filtered.orientation = mOrientationFilter.filter(head.orientation, t);
+    }
   }
   Vec3d headRate(0.0);
   if (gyro) headRate = cal.headAngularVelocity(m.angularVelocity);
@@ -160,6 +170,10 @@ LivePoseSample LiveSource::sampleLive(double hostTime) {
   }
   out.horizon = std::clamp(out.gap + mOptions.prediction.extraHorizon, 0.0, mOptions.prediction.maxHorizon);
   out.sample.pose = mPredictor.predict(mLastFiltered, out.horizon);
+  if (!finite(out.sample.pose)) {  // an overflowing rate estimate: no prediction this time
+    out.sample.pose = mLastFiltered;
+    out.horizon = 0.0;
+  }
   return out;
 }
 
