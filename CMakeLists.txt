@@ -36,6 +36,7 @@ add_subdirectory(engine)
 add_subdirectory(trackers)
 add_subdirectory(cli)
 add_subdirectory(demos)
+include(cmake/CavernInstall.cmake)  # cmake --install: headers, libraries, cavernConfig.cmake
 if(CAVERN_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(fuzz)  # parser fuzz targets; their regression corpora run in ctest

@@ -1,4 +1,5 @@
 # Compiler flags shared by every cavern target: warnings, reproducible floating point, sanitizers.
+include(GNUInstallDirs)
 add_library(cavern_options INTERFACE)
 target_compile_options(cavern_options INTERFACE
   -Wall -Wextra
@@ -32,7 +33,8 @@ function(cavern_module name dir)
     file(WRITE ${_src} "// ${name}: no sources yet\n")
   endif()
   add_library(${name} STATIC ${_src})
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/engine/include PRIVATE ${dir})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/engine/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE ${dir})
   target_link_libraries(${name} PRIVATE cavern_options)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()

@@ -48,3 +48,4 @@ if(TARGET test_e2e)
 endif()
 
 add_subdirectory(mpi)  # cluster tests through mpirun
+add_subdirectory(install)  # the installed package, used by a project outside cavern

@@ -8,6 +8,7 @@ if(NOT _tracker_src)
   file(WRITE ${_tracker_src} "// cavern_trackers: no sources yet\n")
 endif()
 add_library(cavern_trackers STATIC ${_tracker_src})
-target_include_directories(cavern_trackers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(cavern_trackers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cavern_trackers PUBLIC cavern_base cavern_math
   PRIVATE cavern_options PkgConfig::HIDAPI PkgConfig::LIBUSB)

@@ -1,0 +1,27 @@
+# Installs the build into WORK_DIR/prefix, builds APP_DIR against it (CMAKE_PREFIX_PATH only:
+# no path into the source or build tree) and runs it on DISPLAY_JSON.
+file(REMOVE_RECURSE ${WORK_DIR})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
+                RESULT_VARIABLE rc OUTPUT_QUIET)
+if(rc)
+  message(FATAL_ERROR "cmake --install failed (${rc})")
+endif()
+foreach(f include/cavern/frame/FrameRenderer.h include/cavern/trackers/PoseSource.h lib/cmake/cavern/cavernConfig.cmake bin/cavern)
+  if(NOT EXISTS ${WORK_DIR}/prefix/${f})
+    message(FATAL_ERROR "the install lacks ${f}")
+  endif()
+endforeach()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${APP_DIR} -B ${WORK_DIR}/app -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release
+                        -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "configuring the outside project against the installed package failed (${rc})")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/app RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "building the outside project failed (${rc})")
+endif()
+execute_process(COMMAND ${WORK_DIR}/app/outside_app ${DISPLAY_JSON} RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+message(STATUS "outside_app: ${out}")
+if(rc)
+  message(FATAL_ERROR "outside_app failed (${rc})")
+endif()
