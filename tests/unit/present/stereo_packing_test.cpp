@@ -2,6 +2,14 @@
 // built in screen space from two distinct eye patterns (tests/window/PackingReference.h).
 #include <gtest/gtest.h>
 
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+
+#include <unistd.h>
+
+#include "cavern/display/DisplayConfig.h"
+#include "cavern/present/ImagePresenter.h"
 #include "cavern/present/StereoPacking.h"
 #include "window/PackingReference.h"
 
@@ -188,6 +196,76 @@ TEST(StereoPacking, DuboisMatricesAreThePublishedOnes) {
            0, 0, 2, 2, ScreenParity{});
   EXPECT_EQ(canvas.at(1, 1), 0xFF0000FFu);
   (void)white;
+}
+
+// An 8-bit RGB PNG read back as opaque RGBA8.
+Rgba8Image readPng(const std::filesystem::path& path) {
+  Rgba8Image img;
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) {
+    ADD_FAILURE() << "cannot open " << path;
+    return img;
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  EXPECT_EQ(spec.nchannels, 3);
+  std::vector<uint8_t> rgb(static_cast<std::size_t>(spec.width) * spec.height * 3);
+  in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, rgb.data());
+  img.resize(spec.width, spec.height);
+  for (std::size_t i = 0; i < img.pixels.size(); ++i)
+    img.pixels[i] = 0xFF000000u | rgb[3 * i] | (uint32_t(rgb[3 * i + 1]) << 8) | (uint32_t(rgb[3 * i + 2]) << 16);
+  return img;
+}
+
+DisplayConfig twoWalls(const std::string& outputs) {
+  DisplayConfig c = parseDisplayConfig(R"({"cavern_display": 1, "name": "img", "units": "m", "up": "+y",
+  "walls": [
+    {"name": "a", "resolution": [32, 24], "center": [0, 0, -1], "width": 1.6, "height": 1.2},
+    {"name": "b", "resolution": [20, 16], "center": [0, -1, 0], "width": 2, "height": 1.6, "pitch": -90}
+  ])" + (outputs.empty() ? std::string() : ", \"outputs\": " + outputs) + "}", "img.json");
+  return c;
+}
+
+TEST(ImagePresenter, WritesEachOutputsWindowImage) {
+  const DisplayConfig c = twoWalls(R"({"windows": [
+    {"name": "rows", "walls": ["a"], "position": [3, 5], "packing": "row_interleaved", "rotation": 180},
+    {"name": "active", "walls": ["a", "b"], "packing": "quad_buffer"}]})");
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("cavern_image_presenter_test_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  ImagePresenter p(c, ImagePresenterOptions{dir, std::nullopt});
+  ASSERT_EQ(p.outputCount(), 2);
+  const Frame f = test::eyeFrame({{32, 24}, {20, 16}});
+  p.present(f, 12);
+  ASSERT_EQ(p.lastFiles().size(), 3u);
+  EXPECT_EQ(p.lastFiles()[0], dir / "rows_000012.png");
+  EXPECT_EQ(p.lastFiles()[1], dir / "active_000012_left.png");
+  EXPECT_EQ(p.lastFiles()[2], dir / "active_000012_right.png");
+  // The row parity counts from the configured window position (3, 5): odd first row.
+  const Rgba8Image rows = test::expectedWindow(p.output(0), {StereoPacking::RowInterleaved}, f, 3, 5);
+  EXPECT_EQ(test::compareImages(rows, readPng(p.lastFiles()[0])).count, 0);
+  EXPECT_EQ(test::compareImages(rows, p.image(0)).count, 0);
+  const Rgba8Image left = test::expectedWindow(p.output(1), {StereoPacking::LeftOnly}, f, 0, 0);
+  const Rgba8Image right = test::expectedWindow(p.output(1), {StereoPacking::RightOnly}, f, 0, 0);
+  EXPECT_EQ(test::compareImages(left, readPng(p.lastFiles()[1])).count, 0);
+  EXPECT_EQ(test::compareImages(right, readPng(p.lastFiles()[2])).count, 0);
+  EXPECT_EQ(test::compareImages(right, p.image(1, Eye::Right)).count, 0);
+  // Run-time switch and swap.
+  p.setPacking(StereoPacking::SideBySideHalf, 0);
+  p.setSwapEyes(true);
+  p.present(f, 13);
+  EXPECT_EQ(test::compareImages(test::expectedWindow(p.output(0), {StereoPacking::SideBySideHalf, Eye::Left, true, 13}, f, 3, 5),
+                                p.image(0)).count, 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ImagePresenter, WithoutOutputsOneImagePerWallInMemory) {
+  ImagePresenter p(twoWalls(""), ImagePresenterOptions{});
+  ASSERT_EQ(p.outputCount(), 2);
+  const Frame f = test::eyeFrame({{32, 24}, {20, 16}});
+  p.present(f, 0);
+  EXPECT_TRUE(p.lastFiles().empty());
+  EXPECT_EQ(p.image(1).width, 20);
+  EXPECT_EQ(p.image(1).at(3, 4), test::eyePixel(1, Eye::Left, 3, 4));
+  EXPECT_NE(p.describe().find("b 20x16 mono"), std::string::npos) << p.describe();
 }
 
 }  // namespace
