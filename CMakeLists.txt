@@ -29,6 +29,7 @@ enable_testing()
 #   cavern_raster   : math                       the shared software rasterizer (matrices + viewports only)
 #   cavern_frame    : display, scene, raster     renders every wall and eye of one frame, frame timing
 #   cavern_present  : frame, raster, OIIO        images, AOVs, contact sheets
+#   cavern_nav      : math                       navigation transform (room <-> scene), fly/walk/orbit
 #   cavern_cluster  : display, math, MPI         wall assignment, frame-state broadcast, swap barrier
 #   cavern_trackers : base, math, hidapi, libusb pose sources (replay, devices); never raster or scene
 #   cavern (CLI), demos: everything; the only places trackers meet the engine.

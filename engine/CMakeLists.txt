@@ -37,6 +37,10 @@ message(STATUS "cavern rasterizer SIMD path: ${_simd}")
 cavern_module(cavern_frame ${CMAKE_CURRENT_SOURCE_DIR}/frame)
 target_link_libraries(cavern_frame PUBLIC cavern_display cavern_scene cavern_raster)
 
+# cavern_nav: the navigation transform between room and scene, and the fly/walk/orbit modes.
+cavern_module(cavern_nav ${CMAKE_CURRENT_SOURCE_DIR}/nav)
+target_link_libraries(cavern_nav PUBLIC cavern_math)
+
 # cavern_cluster: walls spread over MPI ranks (rank 0's frame state, swap barrier, stats).
 cavern_module(cavern_cluster ${CMAKE_CURRENT_SOURCE_DIR}/cluster)
 target_link_libraries(cavern_cluster PUBLIC cavern_display cavern_math PRIVATE MPI::MPI_CXX)
