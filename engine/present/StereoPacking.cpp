@@ -34,10 +34,14 @@ void blit(const Rgba8View& src, Rgba8Image& canvas, int x0, int y0, int w, int h
   }
   nearestMap(src.width, w, r.cols);
   nearestMap(src.height, h, r.rows);
+  const bool sameWidth = src.width == w;
   for (int y = 0; y < h; ++y) {
     const uint32_t* s = src.pixels + static_cast<std::size_t>(r.rows[y]) * src.width;
     uint32_t* d = &canvas.pixels[static_cast<std::size_t>(y0 + y) * canvas.width + x0];
-    for (int x = 0; x < w; ++x) d[x] = s[r.cols[x]] | OPAQUE;
+    if (sameWidth)
+      for (int x = 0; x < w; ++x) d[x] = s[x] | OPAQUE;
+    else
+      for (int x = 0; x < w; ++x) d[x] = s[r.cols[x]] | OPAQUE;
   }
 }
 
@@ -49,21 +53,47 @@ struct Sampler {
     nearestMap(v.width, w, cols);
     nearestMap(v.height, h, rows);
   }
-  uint32_t at(int x, int y) const noexcept {
-    if (!src->pixels || src->width <= 0 || src->height <= 0) return 0u;
-    return src->pixels[static_cast<std::size_t>(rows[y]) * src->width + cols[x]];
+  bool empty() const noexcept { return !src->pixels || src->width <= 0 || src->height <= 0; }
+  // Fills `out` (the part's width) with destination row y's source pixels (black where empty).
+  void row(int y, uint32_t* out) const noexcept {
+    const int w = static_cast<int>(cols.size());
+    if (empty()) {
+      std::fill_n(out, w, 0u);
+      return;
+    }
+    const uint32_t* s = src->pixels + static_cast<std::size_t>(rows[y]) * src->width;
+    if (src->width == w) std::copy_n(s, w, out);
+    else
+      for (int x = 0; x < w; ++x) out[x] = s[cols[x]];
   }
 };
 
 // Thresholds t[b] = linear value where the exact sRGB code crosses b + 0.5: the code of a linear
 // value v is the number of thresholds <= v (the curve is increasing), so rounding is exact.
+// `bucket` finds it in O(1): the code of bucket floor(v * BUCKETS) at its lower end, then at most
+// one threshold to step over (thresholds are at least 1 / (255 * 12.92) > 1 / BUCKETS apart).
+constexpr int BUCKETS = 1 << 16;
+
 struct SrgbTables {
   std::array<double, 256> decode{};
-  std::array<double, 255> threshold{};
-  SrgbTables() {
+  std::array<double, 256> threshold{};  // [255] = beyond 1: never crossed
+  std::vector<uint8_t> bucket;
+  SrgbTables() : bucket(BUCKETS + 1) {
     auto toLinear = [](double e) { return e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4); };
     for (int b = 0; b < 256; ++b) decode[b] = toLinear(b / 255.0);
     for (int b = 0; b < 255; ++b) threshold[b] = toLinear((b + 0.5) / 255.0);
+    threshold[255] = 2.0;
+    for (int i = 0; i <= BUCKETS; ++i) bucket[i] = slowEncode(static_cast<double>(i) / BUCKETS);
+  }
+  uint8_t slowEncode(double v) const noexcept {
+    return static_cast<uint8_t>(std::upper_bound(threshold.begin(), threshold.begin() + 255, v) - threshold.begin());
+  }
+  uint8_t encode(double v) const noexcept {
+    if (!(v > 0.0)) return 0;
+    if (v >= 1.0) return 255;
+    uint8_t code = bucket[static_cast<int>(v * BUCKETS)];
+    if (v >= threshold[code]) ++code;
+    return code;
   }
 };
 
@@ -73,18 +103,13 @@ const SrgbTables& srgbTables() {
 }
 
 uint32_t duboisPixel(uint32_t l, uint32_t r, const SrgbTables& t) noexcept {
-  double lin[2][3];
-  for (int c = 0; c < 3; ++c) {
-    lin[0][c] = t.decode[(l >> (8 * c)) & 0xFF];
-    lin[1][c] = t.decode[(r >> (8 * c)) & 0xFF];
-  }
+  const double L[3] = {t.decode[l & 0xFF], t.decode[(l >> 8) & 0xFF], t.decode[(l >> 16) & 0xFF]};
+  const double R[3] = {t.decode[r & 0xFF], t.decode[(r >> 8) & 0xFF], t.decode[(r >> 16) & 0xFF]};
   uint32_t out = OPAQUE;
   for (int c = 0; c < 3; ++c) {
-    double v = 0.0;
-    for (int k = 0; k < 3; ++k) v += DUBOIS_RED_CYAN_LEFT[c][k] * lin[0][k] + DUBOIS_RED_CYAN_RIGHT[c][k] * lin[1][k];
-    const uint32_t code = static_cast<uint32_t>(std::upper_bound(t.threshold.begin(), t.threshold.end(), v) -
-                                                t.threshold.begin());
-    out |= code << (8 * c);
+    const double v = DUBOIS_RED_CYAN_LEFT[c][0] * L[0] + DUBOIS_RED_CYAN_LEFT[c][1] * L[1] + DUBOIS_RED_CYAN_LEFT[c][2] * L[2] +
+                     DUBOIS_RED_CYAN_RIGHT[c][0] * R[0] + DUBOIS_RED_CYAN_RIGHT[c][1] * R[1] + DUBOIS_RED_CYAN_RIGHT[c][2] * R[2];
+    out |= static_cast<uint32_t>(t.encode(v)) << (8 * c);
   }
   return out;
 }
@@ -102,11 +127,7 @@ const double DUBOIS_RED_CYAN_RIGHT[3][3] = {
 
 double packingDecodeSrgb8(uint8_t encoded) noexcept { return srgbTables().decode[encoded]; }
 
-uint8_t packingEncodeSrgb8(double linear) noexcept {
-  const SrgbTables& t = srgbTables();
-  if (!(linear > 0.0)) return 0;
-  return static_cast<uint8_t>(std::upper_bound(t.threshold.begin(), t.threshold.end(), linear) - t.threshold.begin());
-}
+uint8_t packingEncodeSrgb8(double linear) noexcept { return srgbTables().encode(linear); }
 
 void packWall(const PackingState& state, const Rgba8View& left, const Rgba8View& right, Rgba8Image& canvas,
               int x0, int y0, int width, int height, const ScreenParity& parity) {
@@ -150,16 +171,29 @@ void packWall(const PackingState& state, const Rgba8View& left, const Rgba8View&
     case StereoPacking::Checkerboard: {
       const Sampler even(view(evenEye), width, height);
       const Sampler odd(view(otherEye(evenEye)), width, height);
+      std::vector<uint32_t> rowEven(width), rowOdd(width);
       for (int y = 0; y < height; ++y) {
         uint32_t* d = &canvas.pixels[static_cast<std::size_t>(y0 + y) * canvas.width + x0];
-        for (int x = 0; x < width; ++x) {
-          const int cx = x0 + x, cy = y0 + y;
-          int p = 0;
-          if (state.packing == StereoPacking::RowInterleaved) p = parity.rowParity(cx, cy);
-          else if (state.packing == StereoPacking::ColumnInterleaved) p = parity.colParity(cx, cy);
-          else p = (parity.rowParity(cx, cy) + parity.colParity(cx, cy)) & 1;
-          d[x] = (p == 0 ? even.at(x, y) : odd.at(x, y)) | OPAQUE;
+        // Parity along a canvas row is p0 + x * step (mod 2).
+        int p0 = 0, step = 0;
+        if (state.packing == StereoPacking::RowInterleaved) {
+          p0 = parity.rowParity(x0, y0 + y);
+          step = parity.rowX & 1;
+        } else if (state.packing == StereoPacking::ColumnInterleaved) {
+          p0 = parity.colParity(x0, y0 + y);
+          step = parity.colX & 1;
+        } else {
+          p0 = (parity.rowParity(x0, y0 + y) + parity.colParity(x0, y0 + y)) & 1;
+          step = (parity.rowX + parity.colX) & 1;
         }
+        if (step == 0) {
+          (p0 == 0 ? even : odd).row(y, d);
+          for (int x = 0; x < width; ++x) d[x] |= OPAQUE;
+          continue;
+        }
+        even.row(y, rowEven.data());
+        odd.row(y, rowOdd.data());
+        for (int x = 0; x < width; ++x) d[x] = (((p0 + x) & 1) == 0 ? rowEven[x] : rowOdd[x]) | OPAQUE;
       }
       return;
     }
@@ -168,12 +202,15 @@ void packWall(const PackingState& state, const Rgba8View& left, const Rgba8View&
       const Sampler sl(l, width, height), sr(r, width, height);
       const SrgbTables& t = srgbTables();
       const bool dubois = state.packing == StereoPacking::AnaglyphDubois;
+      std::vector<uint32_t> rowL(width), rowR(width);
       for (int y = 0; y < height; ++y) {
         uint32_t* d = &canvas.pixels[static_cast<std::size_t>(y0 + y) * canvas.width + x0];
-        for (int x = 0; x < width; ++x) {
-          const uint32_t a = sl.at(x, y), b = sr.at(x, y);
-          d[x] = dubois ? duboisPixel(a, b, t) : ((a & 0x0000FFu) | (b & 0x00FFFF00u) | OPAQUE);
-        }
+        sl.row(y, rowL.data());
+        sr.row(y, rowR.data());
+        if (dubois)
+          for (int x = 0; x < width; ++x) d[x] = duboisPixel(rowL[x], rowR[x], t);
+        else
+          for (int x = 0; x < width; ++x) d[x] = (rowL[x] & 0x0000FFu) | (rowR[x] & 0x00FFFF00u) | OPAQUE;
       }
       return;
     }
@@ -235,13 +272,26 @@ void composeOutput(const WindowOutput& out, const PackingState& state, const Fra
   }
   if (direct) return;
   if (window.width != out.width || window.height != out.height) window.resize(out.width, out.height);
-  for (int y = 0; y < ch; ++y) {
-    const uint32_t* s = &canvas.pixels[static_cast<std::size_t>(y) * cw];
-    for (int x = 0; x < cw; ++x) {
-      const auto [wx, wy] = windowFromCanvas(out, x, y);
-      window.pixels[static_cast<std::size_t>(wy) * out.width + wx] = s[x];
+  // The window index of canvas pixel (x, y) is affine: origin + x * stepX + y * stepY.
+  const auto index = [&](int x, int y) {
+    const auto [wx, wy] = windowFromCanvas(out, x, y);
+    return static_cast<std::ptrdiff_t>(wy) * out.width + wx;
+  };
+  const std::ptrdiff_t origin = index(0, 0);
+  const std::ptrdiff_t stepX = cw > 1 ? index(1, 0) - origin : 0;
+  const std::ptrdiff_t stepY = ch > 1 ? index(0, 1) - origin : 0;
+  uint32_t* dst = window.pixels.data();
+  // Blocks of 32 x 32 canvas pixels keep the rotated writes within a few cache lines.
+  constexpr int BLOCK = 32;
+  for (int by = 0; by < ch; by += BLOCK)
+    for (int bx = 0; bx < cw; bx += BLOCK) {
+      const int ey = std::min(by + BLOCK, ch), ex = std::min(bx + BLOCK, cw);
+      for (int y = by; y < ey; ++y) {
+        const uint32_t* s = &canvas.pixels[static_cast<std::size_t>(y) * cw];
+        std::ptrdiff_t i = origin + bx * stepX + y * stepY;
+        for (int x = bx; x < ex; ++x, i += stepX) dst[i] = s[x];
+      }
     }
-  }
 }
 
 }  // namespace cavern
