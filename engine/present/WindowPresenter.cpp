@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <thread>
 
 #include "cavern/base/Error.h"
 
@@ -39,7 +40,15 @@ void acquireGlfw() {
                   "`export DISPLAY=:77`), or present headless to images");
     glfwSetErrorCallback(onGlfwError);
     gGlfwLastError.clear();
-    if (!glfwInit())
+    // An X server resets when its last client leaves (unless started with -noreset) and refuses
+    // connections meanwhile: try again for up to a second before giving up.
+    bool ready = glfwInit();
+    for (int attempt = 0; !ready && attempt < 20; ++attempt) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      gGlfwLastError.clear();
+      ready = glfwInit();
+    }
+    if (!ready)
       throw Error("cannot open windows: GLFW could not reach the window system (DISPLAY=" +
                   std::string(x11 ? x11 : "") + "): " + lastGlfwError());
   }
