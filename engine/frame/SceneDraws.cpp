@@ -2,6 +2,7 @@
 // (bounding sphere, normal cone), placement composed with eyeFromRoom in double, then rounded.
 #include "cavern/frame/SceneDraws.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -29,8 +30,23 @@ bool valid(const Scene& s, const Instance& inst) noexcept {
 
 }  // namespace
 
-SceneDraws::SceneDraws(const Scene& scene) : mScene(&scene), mTextures(scene) {
-  const std::vector<raster::TextureView>& textures = mTextures.views();
+SceneDraws::SceneDraws(const Scene& scene) : mScene(&scene), mTextures(std::make_unique<TextureViews>(scene)) {
+  refreshMaterials();
+  refreshMeshes();
+  refreshInstances();
+}
+
+void SceneDraws::sceneChanged(SceneChange what) {
+  if (what.textures) mTextures = std::make_unique<TextureViews>(*mScene);
+  if (what.textures || what.materials) refreshMaterials();
+  if (what.meshes) refreshMeshes();
+  refreshInstances();  // cheap (a box per instance), and needed after any of the above
+}
+
+void SceneDraws::refreshMaterials() {
+  const Scene& scene = *mScene;
+  const std::vector<raster::TextureView>& textures = mTextures->views();
+  mMaterials.clear();
   mMaterials.reserve(scene.materials.size() + 1);
   for (const SceneMaterial& m : scene.materials) {
     raster::Material r;
@@ -45,9 +61,19 @@ SceneDraws::SceneDraws(const Scene& scene) : mScene(&scene), mTextures(scene) {
     mMaterials.push_back(r);
   }
   mMaterials.push_back(raster::Material{});  // default material (glTF: white, single-sided)
+}
 
-  mClustered.reserve(scene.meshes.size());
-  for (const Mesh& mesh : scene.meshes) mClustered.push_back(clusterMesh(mesh));
+void SceneDraws::refreshMeshes() {
+  // Meshes are only ever appended (SceneChange::meshes); their clusters are built once.
+  mClustered.resize(std::min(mClustered.size(), mScene->meshes.size()));
+  mClustered.reserve(mScene->meshes.size());
+  for (std::size_t k = mClustered.size(); k < mScene->meshes.size(); ++k) mClustered.push_back(clusterMesh(mScene->meshes[k]));
+}
+
+void SceneDraws::refreshInstances() {
+  const Scene& scene = *mScene;
+  mCullable.clear();
+  mWhole.clear();
   std::vector<Aabb> roomBoxes;
   for (uint32_t i = 0; i < scene.instances.size(); ++i) {
     const Instance& inst = scene.instances[i];

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "cavern/display/ViewSpec.h"
@@ -36,6 +37,14 @@ struct DrawCulling {
 inline constexpr double DRAW_COST_VERTICES = 3.5;
 inline constexpr double TRIANGLE_COST_VERTICES = 0.35;
 
+// What changed in a scene since SceneDraws last looked (SceneDraws::sceneChanged).
+struct SceneChange {
+  bool instances = true;   // instances added, removed or moved (always refreshed: it is cheap)
+  bool materials = false;  // Scene::materials edited or appended
+  bool meshes = false;     // meshes appended (existing meshes must not change: their clusters are kept)
+  bool textures = false;   // textures edited or appended (refreshes the materials too)
+};
+
 // Holds the rasterizer's views of a scene's textures and materials and the scene's meshes cut
 // into clusters (built once per scene), and fills the per-view draw list (eyeFromModel =
 // eyeFromRoom * roomFromModel in double, rounded to float once: the "eye-relative float with
@@ -51,6 +60,11 @@ inline constexpr double TRIANGLE_COST_VERTICES = 0.35;
 class SceneDraws {
 public:
   explicit SceneDraws(const Scene& scene);
+
+  // The scene was edited (between frames; never while a view is being built): refreshes what
+  // depends on it. Instance edits cost a box per instance; materials a pass over them; new meshes
+  // are clustered (existing ones keep their clusters); textures rebuild every texture view.
+  void sceneChanged(SceneChange what);
 
   // Draws for one view; `out` is reused between calls. With DrawCulling{false, false}: one
   // draw per instance with the mesh's own arrays and bounds (the scene as given).
@@ -68,9 +82,12 @@ private:
   raster::DrawItem instanceDraw(const ViewSpec& view, const Mat4d& eyeFromModel, const Instance& inst,
                                 const Mesh& mesh) const;
   void buildWhole(const ViewSpec& view, std::vector<raster::DrawItem>& out) const;
+  void refreshMaterials();
+  void refreshMeshes();
+  void refreshInstances();
 
   const Scene* mScene;
-  TextureViews mTextures;
+  std::unique_ptr<TextureViews> mTextures;  // owned on the heap: materials point into it
   std::vector<raster::Material> mMaterials;  // one per scene material, plus a default at the end
   std::vector<ClusteredMesh> mClustered;     // per scene mesh
   std::vector<uint32_t> mCullable;           // instances with a cullable, non-empty mesh, increasing
