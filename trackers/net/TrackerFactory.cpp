@@ -14,7 +14,7 @@ namespace cavern {
 namespace {
 
 std::string udpName(const TrackerSpec& spec, const char* kind) {
-  std::string s = std::string(kind) + " udp " + spec.host + ":" + std::to_string(spec.port);
+  std::string s = std::string(kind) + " udp %PORT%";
   if (spec.body) s += " body " + std::to_string(*spec.body);
   return s;
 }

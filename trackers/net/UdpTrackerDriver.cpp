@@ -8,6 +8,9 @@ UdpTrackerDriver::UdpTrackerDriver(std::string name, const std::string& bindAddr
     : mName(std::move(name)), mSocket(UdpSocket::bind(bindAddress, port)), mTimeout(timeout),
       mBuffer(maxDatagram + 1), mDecode(std::move(decode)), mSink(sink) {
   mPort = mSocket.localPort();
+  // "dtrack udp 127.0.0.1:5000 body 1": the port actually bound (the spec may say 0).
+  if (const std::size_t at = mName.find("%PORT%"); at != std::string::npos)
+    mName.replace(at, 6, bindAddress + ":" + std::to_string(mPort));
   mThread = std::thread([this] { run(); });
 }
 

@@ -19,6 +19,7 @@ using DatagramDecoder = std::function<void(const uint8_t*, std::size_t, double, 
 class UdpTrackerDriver final : public TrackerDriver {
 public:
   // Binds (throws cavern::Error) and starts the thread. maxDatagram: larger ones are rejected.
+  // "%PORT%" in name becomes address:port as bound.
   UdpTrackerDriver(std::string name, const std::string& bindAddress, uint16_t port, double timeout,
                    std::size_t maxDatagram, DatagramDecoder decode, MeasurementSink& sink);
   ~UdpTrackerDriver() override;
