@@ -7,9 +7,7 @@
 #include "CheckDisplayCommand.h"
 #include "Commands.h"
 #include "ImportCommand.h"
-#include "RunCommand.h"
 #include "RecordCommand.h"
-#include "TrackersCommand.h"
 #include "cavern/base/Error.h"
 
 namespace {
@@ -22,13 +20,11 @@ void usage(std::FILE* out) {
                "\n"
                "commands:\n"
                "  replay    render a recorded head track on every wall and eye (the main job)\n"
-               "  run       the live frame loop: windows (or headless), tracker or simulated head, overlay\n"
                "  render    render one frame (colour, depth, id AOVs) for one head pose\n"
                "  frustum   print the per-wall, per-eye off-axis projection for one head pose\n"
                "  import    convert a site's display configuration (ParaView, VR Juggler, Vrui, SGCT,\n"
                "            OpenCOVER, MinVR, Equalizer) to cavern JSON\n"
                "  check-display  print a display's walls, seams and residuals and draw its layout (PNG)\n"
-               "  trackers  list attached HID/USB tracker devices and the driver for each; watch one\n"
                "  record    record a live tracker (dtrack:, opentrack:, vrpn:) into a head-track file\n");
 }
 
@@ -45,12 +41,10 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "frustum") return cavern::cli::frustumCommand(args);
     if (cmd == "replay") return cavern::cli::replayCommand(args);
-    if (cmd == "run") return cavern::cli::runCommand(args);
     if (cmd == "render") return cavern::cli::renderCommand(args);
     if (cmd == "import") return cavern::cli::importCommand(args);
     if (cmd == "check-display") return cavern::cli::checkDisplayCommand(args);
     if (cmd == "record") return cavern::cli::recordCommand(args);
-    if (cmd == "trackers") return cavern::cli::trackersCommand(args);
     std::fprintf(stderr, "cavern: unknown command '%s'\n\n", cmd.c_str());
     usage(stderr);
     return 2;
