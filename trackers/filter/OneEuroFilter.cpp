@@ -14,6 +14,8 @@ double smoothing(double cutoffHz, double te) noexcept {
   return 1.0 / (1.0 + tau / te);
 }
 
+double lagOf(double cutoffHz) noexcept { return cutoffHz > 0.0 ? 1.0 / (2.0 * std::numbers::pi * cutoffHz) : 0.0; }
+
 }  // namespace
 
 Vec3d rotationVectorOf(const Quatd& qIn) noexcept {
@@ -47,6 +49,7 @@ Vec3d OneEuroVec3::filter(const Vec3d& x, double time) noexcept {
   mDerivative += smoothing(mParams.derivativeCutoff, te) * (dx - mDerivative);
   const double cutoff = mParams.minCutoff + mParams.beta * glm::length(mDerivative);
   mValue += smoothing(cutoff, te) * (x - mValue);
+  mLag = lagOf(cutoff);
   mRaw = x;
   mTime = time;
   return mValue;
@@ -70,6 +73,7 @@ Quatd OneEuroQuat::filter(const Quatd& qIn, double time) noexcept {
   const double cutoff = mParams.minCutoff + mParams.beta * glm::length(mDerivative);
   const Vec3d toSample = rotationVectorOf(glm::conjugate(mValue) * q);
   mValue = glm::normalize(mValue * quatFromRotationVector(smoothing(cutoff, te) * toSample));
+  mLag = lagOf(cutoff);
   mRaw = q;
   mTime = time;
   return mValue;

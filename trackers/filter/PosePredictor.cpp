@@ -38,8 +38,8 @@ void PosePredictor::update(const Pose& pose, double time, const Vec3d* gyro) noe
     mMotion.linearVelocity = v;
     mMotion.angularVelocity = w;
   } else {
-    const double a = smoothing(mOptions.velocityCutoff, dt);
-    mMotion.linearVelocity += a * (v - mMotion.linearVelocity);
+    mMotion.linearVelocity += smoothing(mOptions.linearVelocityCutoff, dt) * (v - mMotion.linearVelocity);
+    const double a = smoothing(mOptions.angularVelocityCutoff, dt);
     mMotion.angularVelocity = useGyro ? w : mMotion.angularVelocity + a * (w - mMotion.angularVelocity);
     const Vec3d acc = (mMotion.linearVelocity - before.linearVelocity) / dt;
     const Vec3d angAcc = (mMotion.angularVelocity - before.angularVelocity) / dt;
@@ -54,23 +54,25 @@ void PosePredictor::update(const Pose& pose, double time, const Vec3d* gyro) noe
   }
   // A first-order low pass at alpha = 1 / (1 + tau / dt) trails a ramp by exactly tau, and a
   // difference over dt is the rate at its middle: the velocity estimate is this old.
-  const double tau = mOptions.velocityCutoff > 0.0 ? 1.0 / (2.0 * std::numbers::pi * mOptions.velocityCutoff) : 0.0;
-  mVelocityLag = 0.5 * dt + (mCount >= 2 ? tau : 0.0);
-  mGyroLag = useGyro ? 0.0 : mVelocityLag;
+  auto tau = [](double fc) { return fc > 0.0 ? 1.0 / (2.0 * std::numbers::pi * fc) : 0.0; };
+  mVelocityLag = 0.5 * dt + (mCount >= 2 ? tau(mOptions.linearVelocityCutoff) : 0.0);
+  mGyroLag = useGyro ? 0.0 : 0.5 * dt + (mCount >= 2 ? tau(mOptions.angularVelocityCutoff) : 0.0);
   mCount = std::min(mCount + 1, 3);
   mTime = time;
   mLast = Pose{pose.position, q};
 }
 
-Pose PosePredictor::predict(const Pose& pose, double horizon) const noexcept {
-  if (mOptions.model == PredictionModel::None || mCount < 2 || !(horizon > 0.0)) return pose;
-  const double h = std::min(horizon, mOptions.maxHorizon);
-  Vec3d dp = mMotion.linearVelocity * h;
-  Vec3d dr = mMotion.angularVelocity * h;
+Pose PosePredictor::predict(const Pose& pose, double positionHorizon, double orientationHorizon) const noexcept {
+  if (mOptions.model == PredictionModel::None || mCount < 2) return pose;
+  const double hp = std::clamp(positionHorizon, 0.0, mOptions.maxHorizon);
+  const double hq = std::clamp(orientationHorizon, 0.0, mOptions.maxHorizon);
+  if (!(hp > 0.0) && !(hq > 0.0)) return pose;  // also NaN horizons
+  Vec3d dp = mMotion.linearVelocity * hp;
+  Vec3d dr = mMotion.angularVelocity * hq;
   if (mOptions.model == PredictionModel::ConstantAcceleration && mCount >= 3) {
     // The velocities brought forward over their lag, then the acceleration term.
-    dp += (mVelocityLag * h + 0.5 * h * h) * mMotion.linearAcceleration;
-    dr += (mGyroLag * h + 0.5 * h * h) * mMotion.angularAcceleration;
+    dp += (mVelocityLag * hp + 0.5 * hp * hp) * mMotion.linearAcceleration;
+    dr += (mGyroLag * hq + 0.5 * hq * hq) * mMotion.angularAcceleration;
   }
   return Pose{pose.position + dp, glm::normalize(pose.orientation * quatFromRotationVector(dr))};
 }

@@ -169,7 +169,12 @@ LivePoseSample LiveSource::sampleLive(double hostTime) {
     return out;
   }
   out.horizon = std::clamp(out.gap + mOptions.prediction.extraHorizon, 0.0, mOptions.prediction.maxHorizon);
-  out.sample.pose = mPredictor.predict(mLastFiltered, out.horizon);
+  double positionHorizon = out.horizon, orientationHorizon = out.horizon;
+  if (mOptions.filter.enabled && mOptions.prediction.compensateFilterLag) {
+    positionHorizon += std::min(mPositionFilter.lag(), mOptions.prediction.maxLagCompensation);
+    orientationHorizon += std::min(mOrientationFilter.lag(), mOptions.prediction.maxLagCompensation);
+  }
+  out.sample.pose = mPredictor.predict(mLastFiltered, positionHorizon, orientationHorizon);
   if (!finite(out.sample.pose)) {  // an overflowing rate estimate: no prediction this time
     out.sample.pose = mLastFiltered;
     out.horizon = 0.0;

@@ -16,11 +16,14 @@ struct OneEuroParams {
   double derivativeCutoff = 1.0;
 };
 
-// cavern's defaults, tuned on the MMSys'18 head traces (docs/bench/prediction/README.md).
+// cavern's defaults, tuned on the MMSys'18 head traces with a constant-velocity prediction that
+// makes up the filter's lag (docs/bench/prediction/README.md: the grid, the error they give).
+// A high beta: a head turning at 1 rad/s gets a 21 Hz cutoff (7.6 ms lag), one at rest 1 Hz.
+// Position speeds of a head turning on the neck are about 0.1 x its angular speed, hence 10 x beta.
 struct PoseFilterOptions {
   bool enabled = true;
-  OneEuroParams position{2.0, 5.0, 5.0};      // Hz, Hz per m/s, Hz
-  OneEuroParams orientation{2.0, 0.5, 5.0};   // Hz, Hz per rad/s, Hz
+  OneEuroParams position{1.0, 200.0, 4.0};    // Hz, Hz per m/s, Hz
+  OneEuroParams orientation{1.0, 20.0, 4.0};  // Hz, Hz per rad/s, Hz
 };
 
 // One Euro on a 3-vector (samples at irregular times; the first sample passes through).
@@ -28,15 +31,19 @@ class OneEuroVec3 {
 public:
   explicit OneEuroVec3(OneEuroParams p = {}) : mParams(p) {}
   Vec3d filter(const Vec3d& x, double time) noexcept;
-  void reset() noexcept { mHave = false; }
+  void reset() noexcept { mHave = false; mLag = 0.0; }
   bool primed() const noexcept { return mHave; }
   Vec3d value() const noexcept { return mValue; }
   Vec3d derivative() const noexcept { return mDerivative; }  // the low-passed derivative (per second)
+  // Seconds the output trails a steady ramp at the last step's cutoff: 1 / (2 pi fc) (a first-order
+  // low pass with alpha = 1 / (1 + tau / Te) lags a ramp by exactly tau). 0 before two samples.
+  double lag() const noexcept { return mLag; }
 
 private:
   OneEuroParams mParams;
   bool mHave = false;
   double mTime = 0.0;
+  double mLag = 0.0;
   Vec3d mValue{0.0};
   Vec3d mRaw{0.0};          // the previous input (the derivative is taken between raw inputs)
   Vec3d mDerivative{0.0};
@@ -49,15 +56,17 @@ class OneEuroQuat {
 public:
   explicit OneEuroQuat(OneEuroParams p = {}) : mParams(p) {}
   Quatd filter(const Quatd& q, double time) noexcept;
-  void reset() noexcept { mHave = false; }
+  void reset() noexcept { mHave = false; mLag = 0.0; }
   bool primed() const noexcept { return mHave; }
   Quatd value() const noexcept { return mValue; }
   Vec3d derivative() const noexcept { return mDerivative; }  // body-frame angular velocity (rad/s)
+  double lag() const noexcept { return mLag; }  // as OneEuroVec3::lag
 
 private:
   OneEuroParams mParams;
   bool mHave = false;
   double mTime = 0.0;
+  double mLag = 0.0;
   Quatd mValue{1.0, 0.0, 0.0, 0.0};
   Quatd mRaw{1.0, 0.0, 0.0, 0.0};  // the previous input, sign-aligned
   Vec3d mDerivative{0.0};
