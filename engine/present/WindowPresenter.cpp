@@ -123,6 +123,26 @@ std::vector<std::string> listMonitors() {
   return names;
 }
 
+// Fits `out` to a framebuffer of fw x fh (a fullscreen mode that differs from the size asked):
+// the window and its viewports scale, so packings still work on screen pixels (interleaving
+// stays one screen row or column per eye instead of being stretched by the GPU).
+void fitOutputTo(WindowOutput& out, int fw, int fh) {
+  const int cw = out.canvasWidth(), ch = out.canvasHeight();
+  out.width = fw;
+  out.height = fh;
+  const int ncw = out.canvasWidth(), nch = out.canvasHeight();
+  auto scale = [](int v, int from, int to) {
+    return static_cast<int>((static_cast<int64_t>(v) * to + from / 2) / from);
+  };
+  for (OutputViewport& vp : out.walls) {
+    const int x1 = scale(vp.x + vp.width, cw, ncw), y1 = scale(vp.y + vp.height, ch, nch);
+    vp.x = scale(vp.x, cw, ncw);
+    vp.y = scale(vp.y, ch, nch);
+    vp.width = std::max(x1 - vp.x, 0);
+    vp.height = std::max(y1 - vp.y, 0);
+  }
+}
+
 std::string quotedNames(const std::vector<std::string>& names) {
   if (names.empty()) return "none";
   std::string s;
@@ -287,10 +307,12 @@ struct WindowPresenter::Impl {
       // Only the last vsync window waits for the vertical blank, so N windows cost one wait, not N.
       glfwSwapInterval(w.vsyncActive && static_cast<int>(i) == lastVsync ? 1 : 0);
       glfwGetFramebufferSize(w.handle, &w.framebufferWidth, &w.framebufferHeight);
-      if (w.framebufferWidth != out.width || w.framebufferHeight != out.height)
+      if (w.framebufferWidth != out.width || w.framebufferHeight != out.height) {
         note("window \"" + out.name + "\": asked for " + std::to_string(out.width) + " x " + std::to_string(out.height) +
              ", got a framebuffer of " + std::to_string(w.framebufferWidth) + " x " +
-             std::to_string(w.framebufferHeight) + "; the image is scaled to it");
+             std::to_string(w.framebufferHeight) + " (the monitor's mode); its viewports are scaled to it");
+        if (w.framebufferWidth > 0 && w.framebufferHeight > 0) fitOutputTo(w.output, w.framebufferWidth, w.framebufferHeight);
+      }
       glGenTextures(2, w.textures);
       for (GLuint tex : w.textures) {
         glBindTexture(GL_TEXTURE_2D, tex);

@@ -149,6 +149,33 @@ TEST(WindowPresenter, FullscreenOnAMonitorThatIsNotConnectedIsAnError) {
   }
 }
 
+TEST(WindowPresenter, FullscreenOnANamedMonitorCoversItAtItsMode) {
+  const std::vector<std::string> monitors = monitorNames();
+  ASSERT_FALSE(monitors.empty());
+  const DisplayConfig c = config(R"({"windows": [{"name": "proj", "walls": ["a"], "fullscreen": true,
+                                      "packing": "column_interleaved", "monitor": ")" + monitors[0] + R"("}]})");
+  auto p = open(c);
+  const Frame f = test::eyeFrame({{64, 48}, {40, 30}});
+  p->present(f, 0);
+  const Rgba8Image& got = p->capture(0);
+  ASSERT_GT(got.width, 0);
+  // The monitor keeps its mode (Xvfb: 1920 x 1200); the output and its viewport are fitted to it,
+  // so the columns still alternate per screen column, and a note says so.
+  EXPECT_EQ(p->output(0).width, got.width);
+  EXPECT_EQ(p->output(0).height, got.height);
+  if (got.width != 64 || got.height != 48) {
+    bool noted = false;
+    for (const std::string& n : p->notes()) noted = noted || n.find("viewports are scaled") != std::string::npos;
+    EXPECT_TRUE(noted);
+    EXPECT_EQ(p->output(0).walls[0].width, got.width);
+  }
+  const auto [sx, sy] = p->screenPosition(0);
+  const test::ImageDiff d =
+      test::compareImages(test::expectedWindow(p->output(0), {StereoPacking::ColumnInterleaved}, f, sx, sy), got);
+  EXPECT_EQ(d.count, 0) << d.first;
+  EXPECT_NE(got.at(0, 0) & 0xFF0000u, got.at(1, 0) & 0xFF0000u);  // neighbouring screen columns: other eyes
+}
+
 TEST(WindowPresenter, RotatedFlippedMultiWallWindowReadsBack) {
   const DisplayConfig c = config(R"({"windows": [
     {"name": "console", "position": [33, 501], "size": [120, 70], "rotation": 270, "flip_y": true,

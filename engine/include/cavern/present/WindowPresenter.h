@@ -36,7 +36,8 @@ public:
   void setSwapEyes(bool swap) override;
 
   int windowCount() const noexcept;
-  // The window's output as resolved from the config (packing: the one asked for).
+  // The window's output as resolved from the config (packing: the one asked for; size: fitted to
+  // the framebuffer where a fullscreen mode differs).
   const WindowOutput& output(int window) const;
   // What the window shows now: the asked packing, or its fallback where the driver lacks it.
   StereoPacking shownPacking(int window) const;
@@ -63,7 +64,9 @@ private:
 // wall). Throws Error when no window system is reachable (DISPLAY unset: says so), when a
 // fullscreen output names a monitor that is not connected (the message lists those that are), or
 // when a window cannot be created. A quad_buffer output without a stereo visual falls back to its
-// "fallback" packing, with a note saying so.
+// "fallback" packing, with a note saying so. A fullscreen output whose monitor keeps a mode other
+// than the output's size is fitted to the mode (window and viewports scaled, so packings still
+// work on screen pixels), with a note. Vsync not offered by the driver (Xvfb): a note, no wait.
 std::unique_ptr<WindowPresenter> makeWindowPresenter(const DisplayConfig& display,
                                                      const WindowPresenterOptions& options = {});
 
