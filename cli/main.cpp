@@ -8,6 +8,7 @@
 #include "Commands.h"
 #include "ImportCommand.h"
 #include "RecordCommand.h"
+#include "TrackersCommand.h"
 #include "cavern/base/Error.h"
 
 namespace {
@@ -25,6 +26,7 @@ void usage(std::FILE* out) {
                "  import    convert a site's display configuration (ParaView, VR Juggler, Vrui, SGCT,\n"
                "            OpenCOVER, MinVR, Equalizer) to cavern JSON\n"
                "  check-display  print a display's walls, seams and residuals and draw its layout (PNG)\n"
+               "  trackers  list attached HID/USB tracker devices and the driver for each; watch one\n"
                "  record    record a live tracker (dtrack:, opentrack:, vrpn:) into a head-track file\n");
 }
 
@@ -45,6 +47,7 @@ int main(int argc, char** argv) {
     if (cmd == "import") return cavern::cli::importCommand(args);
     if (cmd == "check-display") return cavern::cli::checkDisplayCommand(args);
     if (cmd == "record") return cavern::cli::recordCommand(args);
+    if (cmd == "trackers") return cavern::cli::trackersCommand(args);
     std::fprintf(stderr, "cavern: unknown command '%s'\n\n", cmd.c_str());
     usage(stderr);
     return 2;
