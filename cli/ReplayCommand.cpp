@@ -18,6 +18,8 @@
 #include "cavern/base/Format.h"
 #include "cavern/base/Json.h"
 #include "cavern/frame/FrameRenderer.h"
+#include "cavern/frame/FrameScheduler.h"
+#include "cavern/frame/FrameTimePlot.h"
 #include "cavern/present/ContactSheet.h"
 #include "cavern/present/ImageWriter.h"
 #include "cavern/trackers/ReplaySource.h"
@@ -31,7 +33,7 @@ namespace {
 const char* HELP_HEAD =
     "usage: cavern replay [--display FILE] [--scene FILE] [--track FILE] [--frames N | --seconds S]\n"
     "                     [--rate HZ] [--images all|every:K|none] [--out DIR] [--threads N]\n"
-    "                     [--samples 1|4|16]\n"
+    "                     [--samples 1|4|16] [--degrade] [--plot]\n"
     "\n"
     "Replays a recorded head track: frame k uses the track at t = k / rate (a frame clock, not the\n"
     "wall clock), renders every wall and eye, and writes to DIR:\n"
@@ -39,7 +41,9 @@ const char* HELP_HEAD =
     "  contact_sheet.png             every wall and eye of one frame (--contact-frame), labelled\n"
     "  frames.csv                    per frame: render time per wall and eye, total, over budget\n"
     "  summary.json                  frame time p50/p95/p99/max (ms), share of frames over 1/rate\n"
-    "Images are bit-identical between runs (timings naturally are not).\n"
+    "  frame_times.png               with --plot: frame time per frame against the budget line, and\n"
+    "                                their histogram\n"
+    "Images are bit-identical between runs (timings naturally are not); --degrade gives that up.\n"
     "\n"
     "  --display FILE   display configuration (default: the shipped display_configs/cave4.json)\n";
 const char* HELP_TAIL =
@@ -52,6 +56,9 @@ const char* HELP_TAIL =
     "  --out DIR        output folder (default: replay_out), created if missing\n"
     "  --threads N      rasterizer threads, the calling thread included (default 2; 0 or 1: one)\n"
     "  --samples N      anti-aliasing samples per pixel: 1 (default), 4 or 16\n"
+    "  --degrade        lower the quality of frames that would miss 1/rate (AA samples, then\n"
+    "                   resolution scale 0.75, 0.5; back up with headroom), as `cavern run` does:\n"
+    "                   images then depend on this machine's speed\n"
     "  --quiet          no progress line\n";
 
 HeadTrack loadTrack(const std::optional<std::string>& file) {
@@ -82,7 +89,7 @@ std::string frameName(long k) {
 int replayCommand(const std::vector<std::string>& argv) {
   const Args args = parseWithSceneOptions(
       argv, {"display", "track", "frames", "seconds", "rate", "images", "out", "threads", "contact-frame", "samples"},
-      {"help", "quiet"}, "replay");
+      {"help", "quiet", "degrade", "plot"}, "replay");
   if (args.flag("help")) {
     std::fputs(HELP_HEAD, stdout);
     std::fputs(SCENE_OPTIONS_HELP, stdout);
@@ -144,7 +151,23 @@ int replayCommand(const std::vector<std::string>& argv) {
   options.depth = false;
   options.ids = false;
   FrameRenderer renderer(display, scene, options);
-  Frame frame;
+  // The frame clock: frame k at t = k / rate, every frame rendered (no re-presenting, so the
+  // timings are the renderer's), degradation only when asked.
+  FrameSchedulerOptions so;
+  so.rateHz = rate;
+  so.mode = FrameClockMode::FrameClock;
+  so.staleAfterS = 0.0;  // a recorded track is never stale
+  so.fallbackPose = display.viewer.defaultHead;
+  so.reuseUnchanged = false;
+  so.degradation.enabled = args.flag("degrade");
+  ManualFrameClock frameClock;
+  FrameScheduler scheduler(
+      renderer,
+      [&source](double t) {
+        const PoseSample p = source.sample(t);
+        return HeadSample{p.pose, p.valid, p.age};
+      },
+      nullptr, so, &frameClock);
   const double budgetMs = 1000.0 / rate;
   std::vector<double> frameMs;
   frameMs.reserve(frames);
@@ -164,15 +187,15 @@ int replayCommand(const std::vector<std::string>& argv) {
                display.name.c_str(), display.walls.size(), eyes.size(), scene.source.c_str(), scene.primitiveCount(),
                source.track().file.c_str(), frames, rate, out.string().c_str());
   for (long k = 0; k < frames; ++k) {
-    const double t = static_cast<double>(k) / rate;
-    const PoseSample sample = source.sample(t);
-    renderer.render(sample.pose, frame);
-    frameMs.push_back(frame.renderMs);
-    const bool over = frame.renderMs > budgetMs;
+    const FrameRecord& rec = scheduler.runFrame();
+    const Frame& frame = scheduler.presentedFrame();
+    const double t = rec.displayTime;
+    frameMs.push_back(rec.totalMs);
+    const bool over = rec.missed;
     if (over) late.push_back(k);
     csv << k << "," << jsonNumber(t);
-    for (const WallEyeView& v : frame.views) csv << "," << formatFixed(v.renderMs, 4);
-    csv << "," << formatFixed(frame.renderMs, 4) << "," << (over ? 1 : 0) << "\n";
+    for (double ms : rec.viewMs) csv << "," << formatFixed(ms, 4);
+    csv << "," << formatFixed(rec.totalMs, 4) << "," << (over ? 1 : 0) << "\n";
 
     if (!noImages && (allImages || k % every == 0)) {
       for (const WallEyeView& v : frame.views) {
@@ -193,10 +216,17 @@ int replayCommand(const std::vector<std::string>& argv) {
     }
     if (progress && (k % 10 == 0 || k == frames - 1))
       std::fprintf(stderr, "\r  frame %ld/%ld  t = %.2f s  %.1f ms/frame  late %zu   ", k + 1, frames, t,
-                   frame.renderMs, late.size());
+                   rec.totalMs, late.size());
   }
   if (progress) std::fprintf(stderr, "\n");
   csv.close();
+
+  char plotTitle[200];
+  std::snprintf(plotTitle, sizeof plotTitle, "CAVERN REPLAY  %s  %ld FRAMES AT %g HZ", display.name.c_str(), frames, rate);
+  if (args.flag("plot")) writeColourPng(out / "frame_times.png", plotFrameTimes(frameMs, budgetMs, plotTitle));
+  const DegradationController& dg = scheduler.degradation();
+  uint64_t degradedFrames = 0;
+  for (size_t i = 1; i < dg.levels().size(); ++i) degradedFrames += dg.stats().framesAtLevel[i];
 
   const double p50 = percentile(frameMs, 50), p95 = percentile(frameMs, 95), p99 = percentile(frameMs, 99);
   const double maxMs = frameMs.empty() ? 0.0 : *std::max_element(frameMs.begin(), frameMs.end());
@@ -207,16 +237,21 @@ int replayCommand(const std::vector<std::string>& argv) {
      << ",\n  \"frame_ms\": {\"p50\": " << jsonNumber(p50) << ", \"p95\": " << jsonNumber(p95)
      << ", \"p99\": " << jsonNumber(p99) << ", \"max\": " << jsonNumber(maxMs) << "},\n"
      << "  \"frames_over_budget\": " << late.size() << ",\n  \"share_over_budget\": " << jsonNumber(share)
-     << ",\n  \"threads\": " << threads << ",\n  \"samples\": " << samples << ",\n  \"images_written\": " << imagesWritten
+     << ",\n  \"degrade\": " << (so.degradation.enabled ? "true" : "false")
+     << ",\n  \"frames_degraded\": " << degradedFrames << ",\n  \"threads\": " << threads << ",\n  \"samples\": " << samples << ",\n  \"images_written\": " << imagesWritten
      << ",\n  \"display\": " << jsonQuote(display.file) << ",\n  \"track\": " << jsonQuote(source.track().file)
      << ",\n  \"scene\": " << jsonQuote(scene.source) << "\n}\n";
   js.close();
   std::printf("%ld frames, %zu views each: frame time p50 %.2f ms, p95 %.2f ms, p99 %.2f ms, max %.2f ms\n", frames,
-              frame.views.size(), p50, p95, p99, maxMs);
+              scheduler.renderedFrame().views.size(), p50, p95, p99, maxMs);
+  if (so.degradation.enabled)
+    std::printf("degraded %llu of %ld frames (%llu steps down, %llu up)\n", static_cast<unsigned long long>(degradedFrames),
+                frames, static_cast<unsigned long long>(dg.stats().stepsDown),
+                static_cast<unsigned long long>(dg.stats().stepsUp));
   std::printf("%zu of %ld frames (%.1f %%) missed the %.2f ms budget of %g Hz%s\n", late.size(), frames, 100.0 * share,
               budgetMs, rate, late.empty() ? "" : " (see frames.csv, column over_budget)");
-  std::printf("wrote %ld images, contact_sheet.png, frames.csv, summary.json to %s\n", imagesWritten,
-              out.string().c_str());
+  std::printf("wrote %ld images, contact_sheet.png, frames.csv, summary.json%s to %s\n", imagesWritten,
+              args.flag("plot") ? ", frame_times.png" : "", out.string().c_str());
   return 0;
 }
 

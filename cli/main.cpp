@@ -7,6 +7,7 @@
 #include "CheckDisplayCommand.h"
 #include "Commands.h"
 #include "ImportCommand.h"
+#include "RunCommand.h"
 #include "RecordCommand.h"
 #include "TrackersCommand.h"
 #include "cavern/base/Error.h"
@@ -21,6 +22,7 @@ void usage(std::FILE* out) {
                "\n"
                "commands:\n"
                "  replay    render a recorded head track on every wall and eye (the main job)\n"
+               "  run       the live frame loop: windows (or headless), tracker or simulated head, overlay\n"
                "  render    render one frame (colour, depth, id AOVs) for one head pose\n"
                "  frustum   print the per-wall, per-eye off-axis projection for one head pose\n"
                "  import    convert a site's display configuration (ParaView, VR Juggler, Vrui, SGCT,\n"
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "frustum") return cavern::cli::frustumCommand(args);
     if (cmd == "replay") return cavern::cli::replayCommand(args);
+    if (cmd == "run") return cavern::cli::runCommand(args);
     if (cmd == "render") return cavern::cli::renderCommand(args);
     if (cmd == "import") return cavern::cli::importCommand(args);
     if (cmd == "check-display") return cavern::cli::checkDisplayCommand(args);

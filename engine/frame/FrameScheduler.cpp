@@ -70,7 +70,8 @@ FrameScheduler::FrameScheduler(FrameRenderer& renderer, HeadAt headAt, PresentFn
 
 double FrameScheduler::workEstimate() const {
   if (!mRecentWork.empty()) return *std::max_element(mRecentWork.begin(), mRecentWork.end());
-  return mDegradation.predictedWork(mDegradation.level());  // < 0: nothing known yet
+  const double predicted = mDegradation.predictedWork(mDegradation.level());
+  return predicted >= 0.0 ? predicted : mWarmupWork;  // < 0: nothing known yet
 }
 
 HeadSample FrameScheduler::sampleHead(double displayTime, double renderStart, FrameRecord& rec) {
@@ -164,7 +165,7 @@ const FrameRecord& FrameScheduler::runFrame() {
 
   // When the frame is displayed and when it starts.
   if (mOptions.mode == FrameClockMode::FrameClock) {
-    rec.displayTime = mOptions.startTime + static_cast<double>(rec.index) * T;
+    rec.displayTime = mOptions.startTime + static_cast<double>(rec.index) / mOptions.rateHz;
     rec.renderStart = rec.displayTime;  // frame k at t = k / rate: no lead, no prediction
   } else {
     const double now = mClock->now();
@@ -245,7 +246,10 @@ const FrameRecord& FrameScheduler::runFrame() {
 
   // Bookkeeping.
   mDegradation.frameDone(level, renderS + presentS, rec.missed, !rec.reused, T);
-  if (!rec.reused) {
+  // The first frame (cold caches, first-touch allocations) says little about the next ones: it
+  // stands in only until another frame has been measured.
+  if (rec.index == 0) mWarmupWork = renderS + presentS;
+  if (!rec.reused && rec.index > 0) {
     mRecentWork.push_back(renderS + presentS);
     const size_t keep = static_cast<size_t>(std::max(1, mOptions.estimateFrames));
     if (mRecentWork.size() > keep) mRecentWork.erase(mRecentWork.begin(), mRecentWork.end() - long(keep));

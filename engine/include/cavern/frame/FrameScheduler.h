@@ -46,6 +46,7 @@ struct FrameSchedulerOptions {
   double startTime = 0.0;    // FrameClock mode: display time of frame 0 (seconds)
   double latchMarginS = 0.001;  // Realtime: start this much before the predicted work would need to
   int estimateFrames = 8;    // Realtime: the work estimate is the largest of this many recent frames
+                             // rendered at the current level (frame 0, a cold start, not counted)
   double staleAfterS = 0.25; // a pose older than this (at its display time) is held; <= 0: never stale
   Pose fallbackPose;         // held until the first good pose arrives (the display's default head)
   bool reuseUnchanged = true;  // same pose, scene and quality as the last frame: re-present it
@@ -139,6 +140,7 @@ private:
   FrameLoopStats mStats;
   std::vector<double> mRecentWork;  // seconds, rendered frames, newest last (<= estimateFrames)
   int mEstimateLevel = 0;           // the level mRecentWork was measured at
+  double mWarmupWork = -1.0;        // seconds, frame 0's work (the estimate until another is measured)
 
   bool mHaveGood = false;
   Pose mGoodPose;                // the last good pose
