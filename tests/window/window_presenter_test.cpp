@@ -8,6 +8,7 @@
 
 #include "cavern/base/Error.h"
 #include "cavern/display/DisplayConfig.h"
+#include "cavern/present/ImagePresenter.h"
 #include "cavern/present/WindowPresenter.h"
 #include "window/PackingReference.h"
 
@@ -189,6 +190,22 @@ TEST(WindowPresenter, RotatedFlippedMultiWallWindowReadsBack) {
   EXPECT_EQ(p->capture(0).height, 70);
   p->setPacking(StereoPacking::RowInterleaved);
   expectWindowsShow(*p, f, 1, "console rows");
+}
+
+TEST(WindowPresenter, TheHeadlessPresenterShowsWhatTheWindowShows) {
+  const DisplayConfig c = config(R"({"packing": "checkerboard", "windows": [
+    {"name": "p", "walls": ["a", "b"], "position": [11, 21], "rotation": 90, "flip_x": true},
+    {"name": "q", "walls": ["b"], "position": [300, 31], "packing": "anaglyph_dubois"}]})");
+  auto window = open(c);
+  ImagePresenter images(c);
+  const Frame f = test::eyeFrame({{64, 48}, {40, 30}});
+  window->present(f, 3);
+  images.present(f, 3);
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_EQ(window->screenPosition(i), *c.outputs.windows[i].position);
+    const test::ImageDiff d = test::compareImages(images.image(i), window->capture(i));
+    EXPECT_EQ(d.count, 0) << "window " << i << ": " << d.first;
+  }
 }
 
 TEST(WindowPresenter, VsyncPollAndDescribe) {

@@ -50,7 +50,9 @@
 // "top_bottom_half" (left eye on top), "row_interleaved", "column_interleaved" (polarized
 // panels; parity counted on the screen, not the window), "checkerboard" (DLP), "anaglyph_red_cyan",
 // "anaglyph_dubois" (least-squares colour-optimized red-cyan), "frame_sequential" (one eye per
-// frame, alternating), "quad_buffer" (left and right back buffers where the driver offers them).
+// frame, alternating: frame n shows first_eye for even n, so run the display rate at the panel's
+// refresh, e.g. 120 Hz for 60 Hz per eye), "quad_buffer" (left and right back buffers where the
+// driver offers a stereo visual; elsewhere the window's "fallback" is shown, with a note).
 // Full and half differ in the default viewport only: each eye is resampled (nearest pixel) to its
 // part of the viewport, so a half packing keeps every other column (row) of each eye.
 #pragma once
@@ -115,7 +117,8 @@ struct WindowOutput {
   int canvasHeight() const noexcept { return rotationDeg % 180 == 0 ? height : width; }
 };
 
-// The root "outputs" section of a display config (absent: one headless image per wall).
+// The root "outputs" section of a display config (absent: resolveOutputs gives one window, or one
+// headless image, per wall).
 struct OutputsConfig {
   bool given = false;        // the config had an "outputs" section
   bool resolved = false;     // wall names bound, viewports and sizes filled (resolveOutputs)

@@ -23,6 +23,7 @@ struct WindowPresenterOptions {
   std::function<void(const std::string&)> log;
 };
 
+// Use it from the thread that made it (GLFW: the process's main thread).
 class WindowPresenter final : public Presenter {
 public:
   ~WindowPresenter() override;
