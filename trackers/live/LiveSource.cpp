@@ -95,14 +95,22 @@ void LiveSource::accept(const TrackerMeasurement& m) {
   double t = m.hostTime;
   const bool device = std::isfinite(m.deviceTime);
   if (mOptions.clock == MeasurementClock::Device && !device) return rejectHere("no device time");
+  bool mapped = false;
   if (mOptions.clock != MeasurementClock::Host && device) {
+    if (mHave && m.deviceTime == mLastDeviceTime) return rejectHere("repeats the previous device time");
     const double arrival = m.arrivalTime != 0.0 ? m.arrivalTime : currentTime();
     mClock.observe(m.deviceTime, arrival, m.latency);
     t = mClock.toHost(m.deviceTime);
     mStats.clockOffset = mClock.offset();
     mStats.clockDrift = mClock.drift();
+    mapped = true;
   }
   if (!std::isfinite(t)) return rejectHere("non-finite time");
+  // The mapping moves when a report with a smaller delay lowers the fitted offset: a new device
+  // time can then map a little before the previous one. Within MAPPING_SLACK that is the mapping,
+  // not the device, going back: keep the order.
+  constexpr double MAPPING_SLACK = 0.005;
+  if (mHave && mapped && !(t > mLastTime) && t > mLastTime - MAPPING_SLACK) t = mLastTime + 1e-6;
   if (mHave && !(t > mLastTime)) return rejectHere("not after the previous measurement");
   if (m.arrivalTime != 0.0 && std::isfinite(m.arrivalTime)) {
     const double lat = m.arrivalTime - t;
@@ -142,6 +150,7 @@ void LiveSource::accept(const TrackerMeasurement& m) {
   mPredictor.update(filtered, t, gyro ? &headRate : nullptr);
   mLastFiltered = filtered;
   mLastTime = t;
+  if (mapped) mLastDeviceTime = m.deviceTime;
   mHave = true;
   ++mStats.samplesRead;
 }

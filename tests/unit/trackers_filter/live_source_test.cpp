@@ -213,6 +213,31 @@ TEST(LiveSource, DeviceClockIsMappedAndItsLatencyCountsInTheHorizon) {
   EXPECT_LT(glm::length(p.sample.pose.position - motionAt(display - 0.003).position), 1e-6);
 }
 
+TEST(LiveSource, AMappingThatMovesBackDoesNotDropMeasurements) {
+  // A 1 kHz device clock whose first reports are delayed 8 ms and later ones 1 ms: each better
+  // minimum lowers the fitted offset and maps new device times before older ones.
+  LiveSourceOptions o = unfiltered();
+  o.clock = MeasurementClock::Device;
+  LiveSource s(o);
+  for (int k = 0; k < 3000; ++k) {
+    const double host = 10.0 + k * 0.001;
+    TrackerMeasurement m = measurementAt(host);
+    m.deviceTime = host - 7.0;
+    m.arrivalTime = host + (k < 1000 ? 0.008 : k < 2000 ? 0.004 : 0.001);
+    s.push(m);
+    if (k % 7 == 0) s.sampleLive(host);
+  }
+  TrackerMeasurement dup = measurementAt(12.999);
+  dup.deviceTime = 12.999 - 7.0;  // the last device time again
+  dup.arrivalTime = 13.0;
+  s.push(dup);
+  const LivePoseSample p = s.sampleLive(13.0);
+  EXPECT_EQ(s.liveStats().samplesRead, 3000u);
+  EXPECT_EQ(s.liveStats().samplesRejected, 1u);
+  EXPECT_NEAR(s.liveStats().clockOffset, 7.001, 1e-9);
+  EXPECT_NEAR(p.sample.age, 0.001 - 0.001, 1e-6);  // mapped onto measurement + 1 ms minimum delay
+}
+
 TEST(LiveSource, FilterQuietensJitterAtRest) {
   LiveSourceOptions o;
   o.clock = MeasurementClock::Host;

@@ -101,6 +101,7 @@ private:
   bool mHave = false;
   bool mWasStale = false;
   double mLastTime = 0.0;                    // host time of the newest accepted measurement
+  double mLastDeviceTime = TrackerMeasurement::NONE;  // its device time, when mapped
   uint32_t mLastDiscontinuity = 0;
   Pose mLastRaw;                             // calibrated, unfiltered
   Quatd mLastSensorOrientation{1.0, 0.0, 0.0, 0.0};  // for position-only measurements
