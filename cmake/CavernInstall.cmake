@@ -6,7 +6,7 @@
 include(CMakePackageConfigHelpers)
 
 set(_cavern_modules cavern_base cavern_math cavern_display cavern_scene cavern_raster cavern_frame
-    cavern_present cavern_trackers cavern_cluster cavern_nav)
+    cavern_present cavern_trackers cavern_cluster cavern_nav cavern_app)
 foreach(_m ${_cavern_modules})
   string(REGEX REPLACE "^cavern_" "" _short ${_m})
   set_target_properties(${_m} PROPERTIES EXPORT_NAME ${_short})
@@ -14,7 +14,7 @@ endforeach()
 set_target_properties(cavern_options PROPERTIES EXPORT_NAME options)
 
 add_library(cavern_engine INTERFACE)
-target_link_libraries(cavern_engine INTERFACE cavern_frame cavern_present cavern_trackers cavern_cluster cavern_nav)
+target_link_libraries(cavern_engine INTERFACE cavern_frame cavern_present cavern_trackers cavern_cluster cavern_nav cavern_app)
 set_target_properties(cavern_engine PROPERTIES EXPORT_NAME engine)
 add_library(cavern::engine ALIAS cavern_engine)
 

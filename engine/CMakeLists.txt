@@ -47,3 +47,8 @@ target_link_libraries(cavern_cluster PUBLIC cavern_display cavern_math PRIVATE M
 
 cavern_module(cavern_present ${CMAKE_CURRENT_SOURCE_DIR}/present)
 target_link_libraries(cavern_present PUBLIC cavern_frame cavern_raster PRIVATE PkgConfig::OIIO glfw $<IF:$<TARGET_EXISTS:OpenGL::GL>,OpenGL::GL,GL>)
+
+# cavern_app: the application runtime (frame loop, presenters, navigation, wand, scene edits);
+# with the CLI and the demos, the only place trackers meet the engine.
+cavern_module(cavern_app ${CMAKE_CURRENT_SOURCE_DIR}/app)
+target_link_libraries(cavern_app PUBLIC cavern_frame cavern_present cavern_nav cavern_trackers)

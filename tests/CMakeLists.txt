@@ -44,7 +44,8 @@ cavern_test_suite(test_accuracy ${CMAKE_CURRENT_SOURCE_DIR}/accuracy accuracy ca
 cavern_test_suite(test_oracle ${CMAKE_CURRENT_SOURCE_DIR}/oracle accuracy cavern_frame)
 cavern_test_suite(test_e2e ${CMAKE_CURRENT_SOURCE_DIR}/e2e e2e cavern_present cavern_trackers cavern_groundtruth PkgConfig::OIIO)
 if(TARGET test_e2e)
-  add_dependencies(test_e2e cavern)
+  add_dependencies(test_e2e cavern demo_cave_animation demo_fishtank_viewer)
+  target_compile_definitions(test_e2e PRIVATE CAVERN_DEMO_DIR="$<TARGET_FILE_DIR:demo_cave_animation>")
   target_link_libraries(test_e2e PRIVATE nlohmann_json::nlohmann_json)
 endif()
 

@@ -1,6 +1,7 @@
 // Ray picking: instance hierarchy in the scene frame, triangle hierarchies in each mesh's model frame, a watertight test in double.
 #include "cavern/frame/ScenePicker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -66,9 +67,14 @@ Vec3d vertex(const Mesh& m, uint32_t i) {
 
 }  // namespace
 
-ScenePicker::ScenePicker(const Scene& scene) : mScene(&scene) {
+ScenePicker::ScenePicker(const Scene& scene) : mScene(&scene) { sceneChanged(true); }
+
+void ScenePicker::sceneChanged(bool meshesChanged) {
+  const Scene& scene = *mScene;
+  // Meshes are only appended: hierarchies of the meshes already there are kept.
+  const std::size_t from = meshesChanged ? std::min(mMeshes.size(), scene.meshes.size()) : mMeshes.size();
   mMeshes.resize(scene.meshes.size());
-  for (std::size_t k = 0; k < scene.meshes.size(); ++k) {
+  for (std::size_t k = from; k < scene.meshes.size(); ++k) {
     const Mesh& m = scene.meshes[k];
     std::vector<Aabb> boxes(m.triangleCount());
     for (uint32_t t = 0; t < m.triangleCount(); ++t)

@@ -8,7 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "ScenePlacement.h"
-#include "Shapes.h"
+#include "cavern/scene/Shapes.h"
 
 namespace cavern {
 

@@ -1,5 +1,5 @@
 // Procedural meshes built vertex by vertex in double, stored as the float arrays Mesh holds.
-#include "Shapes.h"
+#include "cavern/scene/Shapes.h"
 
 #include <cmath>
 #include <numbers>

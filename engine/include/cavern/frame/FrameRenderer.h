@@ -62,6 +62,9 @@ public:
   // Deterministic: the same pose gives bit-identical images whatever the thread count.
   void render(const Pose& roomFromHead, Frame& frame);
 
+  // The scene was edited between frames (never during render): refreshes the draws built from it.
+  void sceneChanged(const SceneChange& what) { mDraws.sceneChanged(what); }
+
   const DisplayConfig& display() const noexcept { return *mDisplay; }
 
   // Run-time quality (the frame loop's degradation): samples 1, 4 or 16 (others are ignored);

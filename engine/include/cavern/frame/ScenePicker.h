@@ -27,8 +27,11 @@ struct PickHit {
 class ScenePicker {
 public:
   // Builds a hierarchy per mesh (model frame) and one over the instances (scene frame). The scene
-  // must outlive the picker and not change (rebuild after edits).
+  // must outlive the picker; after edits call sceneChanged.
   explicit ScenePicker(const Scene& scene);
+  // The scene's instances changed (moved, added, removed), and with meshesChanged meshes were
+  // appended: refreshes the hierarchies (instances: a box each; only new meshes are built).
+  void sceneChanged(bool meshesChanged);
 
   // The nearest hit along origin + t dir with t in (0, maxDistance], front or back faces, or
   // nothing. Watertight (Woop, Benthin and Wald 2013) in double: a ray through a shared edge or

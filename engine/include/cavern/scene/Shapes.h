@@ -1,4 +1,4 @@
-// Procedural meshes for the default scene: boxes, spheres, cylinders, tori, quads, floor grids.
+// Procedural meshes (the default scene, applications): boxes, spheres, cylinders, tori, quads, floor grids.
 #pragma once
 
 #include "cavern/scene/Scene.h"
