@@ -23,7 +23,9 @@ start_xvfb() {
   local n
   for n in $(seq 90 130); do
     [[ -e /tmp/.X11-unix/X$n || -e /tmp/.X$n-lock ]] && continue
-    Xvfb ":$n" -screen 0 1920x1200x24 -nolisten tcp >/dev/null 2>&1 &
+    # -noreset: the server must not reset (and refuse connections for a moment) when the last
+    # window test disconnects and the next one connects.
+    Xvfb ":$n" -screen 0 1920x1200x24 -nolisten tcp -noreset >/dev/null 2>&1 &
     _xvfb_pid=$!
     trap 'kill $_xvfb_pid 2>/dev/null || true' EXIT
     for _ in $(seq 100); do [[ -e /tmp/.X11-unix/X$n ]] && break; sleep 0.05; done
