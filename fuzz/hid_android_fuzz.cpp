@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "cavern/trackers/hid/AndroidHeadTracker.h"
@@ -29,28 +31,34 @@ struct CheckingSink final : MeasurementSink {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
-  // The device: the reference descriptor, a valid description, then the fuzz input as its input
-  // report and (separately) as its description feature report.
+// The device (set up once): the reference descriptor and a valid description; the driver is
+// started on it, then each fuzz input is one input report and, separately, a description report.
+struct Fixture {
   ScriptedHidBackend backend;
-  ScriptedDevice dev;
-  dev.info.path = "fuzz";
-  const auto desc = androidHeadTrackerReferenceDescriptor();
-  dev.descriptor.assign(desc.begin(), desc.end());
-  std::vector<uint8_t> description(40, 0);
-  const char* text = "#AndroidHeadTracker#1.0";
-  description[0] = 2;
-  for (int i = 0; i < 23; ++i) description[std::size_t(1 + i)] = uint8_t(text[i]);
-  dev.featureReports[2] = description;
-  backend.plug(dev);
-  auto handle = backend.openPath("fuzz");
+  std::unique_ptr<HidDevice> handle;
   AndroidHeadTrackerDriver driver;
-  std::string error;
-  if (!handle || !driver.start(*handle, 0.0, error)) std::abort();
-  CheckingSink sink;
-  driver.onReport(std::span<const uint8_t>(data, size), 1.0, sink);
+  Fixture() {
+    ScriptedDevice dev;
+    dev.info.path = "fuzz";
+    const auto desc = androidHeadTrackerReferenceDescriptor();
+    dev.descriptor.assign(desc.begin(), desc.end());
+    std::vector<uint8_t> description(40, 0);
+    const char* text = "#AndroidHeadTracker#1.0";
+    description[0] = 2;
+    for (int i = 0; i < 23; ++i) description[std::size_t(1 + i)] = uint8_t(text[i]);
+    dev.featureReports[2] = description;
+    backend.plug(dev);
+    handle = backend.openPath("fuzz");
+    std::string error;
+    if (!handle || !driver.start(*handle, 0.0, error)) std::abort();
+  }
+};
 
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+  static Fixture f;
+  CheckingSink sink;
+  f.driver.onReport(std::span<const uint8_t>(data, size), 1.0, sink);
   // The same bytes as a sensor description report: recognised or not, never a crash.
-  (void)readAndroidSensorDescription(driver.layout(), std::span<const uint8_t>(data, size));
+  (void)readAndroidSensorDescription(f.driver.layout(), std::span<const uint8_t>(data, size));
   return 0;
 }
