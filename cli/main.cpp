@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "AlignCommand.h"
 #include "CheckDisplayCommand.h"
 #include "Commands.h"
 #include "ImportCommand.h"
@@ -28,6 +29,7 @@ void usage(std::FILE* out) {
                "  import    convert a site's display configuration (ParaView, VR Juggler, Vrui, SGCT,\n"
                "            OpenCOVER, MinVR, Equalizer) to cavern JSON\n"
                "  check-display  print a display's walls, seams and residuals and draw its layout (PNG)\n"
+               "  align     alignment patterns on every output (grid across seams, labels, gaze); swap eyes, adjust IPD\n"
                "  trackers  list attached HID/USB tracker devices and the driver for each; watch one\n"
                "  record    record a live tracker (dtrack:, opentrack:, vrpn:) into a head-track file\n");
 }
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
     if (cmd == "render") return cavern::cli::renderCommand(args);
     if (cmd == "import") return cavern::cli::importCommand(args);
     if (cmd == "check-display") return cavern::cli::checkDisplayCommand(args);
+    if (cmd == "align") return cavern::cli::alignCommand(args);
     if (cmd == "record") return cavern::cli::recordCommand(args);
     if (cmd == "trackers") return cavern::cli::trackersCommand(args);
     std::fprintf(stderr, "cavern: unknown command '%s'\n\n", cmd.c_str());
