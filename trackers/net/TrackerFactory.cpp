@@ -8,6 +8,7 @@
 #include "cavern/trackers/TrackerSpec.h"
 #include "cavern/trackers/net/LiveTracker.h"
 #include "cavern/trackers/net/DTrackDecoder.h"
+#include "cavern/trackers/net/NatNetDecoder.h"
 #include "cavern/trackers/net/OpenTrackDecoder.h"
 
 namespace cavern {
@@ -34,13 +35,22 @@ std::unique_ptr<TrackerDriver> openTrackerDriver(const TrackerSpec& spec, Measur
           [body](const uint8_t* p, std::size_t n, double t, MeasurementSink& s) {
             (void)decodeDTrackPacket(std::string_view(reinterpret_cast<const char*>(p), n), t, body, s);
           },
-          sink);
+          sink, spec.multicast);
     }
     case TrackerKind::OpenTrack:
       return std::make_unique<net::UdpTrackerDriver>(
           udpName(spec, "opentrack"), spec.host, spec.port, spec.timeout, 4096,
           [](const uint8_t* p, std::size_t n, double t, MeasurementSink& s) { (void)decodeOpenTrackDatagram(p, n, t, s); },
           sink);
+    case TrackerKind::NatNet: {
+      const std::optional<uint32_t> body = spec.body;
+      return std::make_unique<net::UdpTrackerDriver>(
+          udpName(spec, "natnet"), spec.host, spec.port, spec.timeout, NATNET_MAX_PACKET,
+          [body](const uint8_t* p, std::size_t n, double t, MeasurementSink& s) {
+            (void)decodeNatNetPacket(p, n, t, body, s);
+          },
+          sink, spec.multicast);
+    }
     case TrackerKind::Vrpn:
       return std::make_unique<net::VrpnDriver>(spec.device, spec.host, spec.port, spec.body, spec.timeout, sink);
     default: break;

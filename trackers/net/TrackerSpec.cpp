@@ -79,10 +79,11 @@ std::string trackerSpecHelp() {
          "  dtrack:PORT[?body=ID&bind=ADDR]       ART DTrack2/3 ASCII over UDP (mm; every body unless body=)\n"
          "  opentrack:PORT[?bind=ADDR]            opentrack \"UDP over network\" (6 doubles)\n"
          "  vrpn:DEVICE@HOST[:PORT][?sensor=N]    VRPN tracker over TCP (port 3883)\n"
-         "  natnet:PORT[?body=ID&bind=ADDR]       OptiTrack NatNet rigid bodies over UDP (unicast)\n"
+         "  natnet:PORT[?body=ID&bind=ADDR]       OptiTrack NatNet 3.x rigid bodies over UDP\n"
          "  replay:FILE                           a recorded cavern CSV head track\n"
          "  hid:SELECTOR                          an HID/USB head tracker\n"
          "  bind defaults to 127.0.0.1 (loopback); bind=0.0.0.0 listens on every interface.\n"
+         "  multicast=GROUP (dtrack, natnet) joins a multicast group, e.g. natnet:1511?bind=0.0.0.0&multicast=239.255.42.99\n"
          "  timeout=SECONDS sets the receive wait of the driver thread (default 0.05).\n";
 }
 
@@ -165,6 +166,9 @@ TrackerSpec parseTrackerSpec(const std::string& text) {
     }
     if (key == "timeout") {
       spec.timeout = parseSeconds(text, key, value);
+    } else if (key == "multicast" && (spec.kind == TrackerKind::DTrack || spec.kind == TrackerKind::NatNet)) {
+      checkAddress(text, key, value);
+      spec.multicast = value;
     } else if (key == "bind" && spec.kind != TrackerKind::Vrpn) {
       checkAddress(text, key, value);
       spec.host = value;
@@ -174,7 +178,7 @@ TrackerSpec parseTrackerSpec(const std::string& text) {
     } else {
       const char* allowed = spec.kind == TrackerKind::Vrpn        ? "sensor, timeout"
                             : spec.kind == TrackerKind::OpenTrack ? "bind, timeout"
-                                                                  : "body, bind, timeout";
+                                                                  : "body, bind, multicast, timeout";
       fail(text, "option '" + key + "'", std::string("unknown for ") + kind + "; use " + allowed);
     }
   }

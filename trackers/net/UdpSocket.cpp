@@ -1,6 +1,7 @@
 // UdpSocket: bind, timed receive with truncation detection (MSG_TRUNC), send.
 #include "cavern/trackers/net/UdpSocket.h"
 
+#include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -44,6 +45,17 @@ UdpSocket& UdpSocket::operator=(UdpSocket&& o) noexcept {
 
 UdpSocket::~UdpSocket() {
   if (mFd >= 0) ::close(mFd);
+}
+
+void UdpSocket::joinMulticast(const std::string& group, const std::string& interfaceAddress) {
+  sockaddr_in g{}, i{};
+  if (!net::ipv4Address(group, 0, g) || !net::ipv4Address(interfaceAddress, 0, i))
+    throw Error("udp multicast " + group + ": not an IPv4 address");
+  ip_mreq req{};
+  req.imr_multiaddr = g.sin_addr;
+  req.imr_interface = i.sin_addr;
+  if (::setsockopt(mFd, IPPROTO_IP, IP_ADD_MEMBERSHIP, &req, sizeof req) != 0)
+    throw Error(net::socketError("udp join multicast group", group, 0));
 }
 
 uint16_t UdpSocket::localPort() const { return net::boundPort(mFd); }

@@ -4,10 +4,15 @@
 namespace cavern::net {
 
 UdpTrackerDriver::UdpTrackerDriver(std::string name, const std::string& bindAddress, uint16_t port, double timeout,
-                                   std::size_t maxDatagram, DatagramDecoder decode, MeasurementSink& sink)
+                                   std::size_t maxDatagram, DatagramDecoder decode, MeasurementSink& sink,
+                                   const std::string& multicastGroup)
     : mName(std::move(name)), mSocket(UdpSocket::bind(bindAddress, port)), mTimeout(timeout),
       mBuffer(maxDatagram + 1), mDecode(std::move(decode)), mSink(sink) {
   mPort = mSocket.localPort();
+  if (!multicastGroup.empty()) {
+    mSocket.joinMulticast(multicastGroup, bindAddress);
+    mName += " multicast " + multicastGroup;
+  }
   // "dtrack udp 127.0.0.1:5000 body 1": the port actually bound (the spec may say 0).
   if (const std::size_t at = mName.find("%PORT%"); at != std::string::npos)
     mName.replace(at, 6, bindAddress + ":" + std::to_string(mPort));

@@ -21,7 +21,8 @@ public:
   // Binds (throws cavern::Error) and starts the thread. maxDatagram: larger ones are rejected.
   // "%PORT%" in name becomes address:port as bound.
   UdpTrackerDriver(std::string name, const std::string& bindAddress, uint16_t port, double timeout,
-                   std::size_t maxDatagram, DatagramDecoder decode, MeasurementSink& sink);
+                   std::size_t maxDatagram, DatagramDecoder decode, MeasurementSink& sink,
+                   const std::string& multicastGroup = "");
   ~UdpTrackerDriver() override;
   TrackerDriverStats stats() const override;
   std::string describe() const override { return mName; }

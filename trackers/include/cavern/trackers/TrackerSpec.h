@@ -19,12 +19,14 @@ namespace cavern {
 //                                           default: every body; bind: local address, default 127.0.0.1)
 //   opentrack:PORT[?bind=ADDR]             opentrack "UDP over network" (48-byte datagrams)
 //   vrpn:DEVICE@HOST[:PORT][?sensor=N]     VRPN tracker over TCP (port default 3883)
-//   natnet:PORT[?body=ID&bind=ADDR]        OptiTrack NatNet frame-of-data over UDP (see trackers/net/README.md)
+//   natnet:PORT[?body=ID&bind=ADDR&multicast=GROUP]  OptiTrack NatNet 3.x rigid bodies over UDP
+//                                           (Motive's default stream: natnet:1511?bind=0.0.0.0&multicast=239.255.42.99)
 //   replay:FILE                            a recorded cavern CSV head track
 //   hid:SELECTOR[?...]                     HID/USB trackers (parsed here, opened by the HID drivers)
 // PORT is 0..65535 (0: any free port, for tests). Keys not listed for a kind are errors, except
 // for hid:, whose keys are kept in `options` for its driver. Common keys, all kinds but replay:
 //   timeout=SECONDS  receive timeout of the driver thread's wait (default 0.05; bounds shutdown time)
+// dtrack: and natnet: also take multicast=GROUP (an IPv4 group joined on the bind address).
 enum class TrackerKind { DTrack, OpenTrack, Vrpn, NatNet, Replay, Hid };
 
 struct TrackerSpec {
@@ -35,6 +37,7 @@ struct TrackerSpec {
   std::string device;                     // vrpn: tracker name (Tracker0); replay: file; hid: selector
   std::optional<uint32_t> body;           // dtrack/natnet body id, vrpn sensor; none: every body
   double timeout = 0.05;                  // seconds, the driver thread's receive wait
+  std::string multicast;                  // dtrack/natnet: IPv4 multicast group to join ("" none)
   std::map<std::string, std::string> options;  // hid: its keys as written; empty otherwise
 };
 

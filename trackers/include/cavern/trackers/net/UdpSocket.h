@@ -32,6 +32,9 @@ public:
 
   bool open() const noexcept { return mFd >= 0; }
   uint16_t localPort() const;
+  // Joins an IPv4 multicast group on the bound interface (dtrack/natnet multicast streams).
+  // Throws cavern::Error naming the group.
+  void joinMulticast(const std::string& group, const std::string& interfaceAddress);
   // Waits up to timeoutSeconds for one datagram; never throws.
   UdpReceive receive(void* buffer, std::size_t capacity, double timeoutSeconds) const noexcept;
   // Sends one datagram to address:port; false on failure.
