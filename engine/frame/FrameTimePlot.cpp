@@ -16,7 +16,7 @@ const uint32_t AXIS = packRgba(40, 40, 40);
 const uint32_t GRID = packRgba(225, 225, 225);
 const uint32_t BAR = packRgba(60, 110, 200);
 const uint32_t LATE = packRgba(215, 50, 40);
-const uint32_t BUDGET = packRgba(215, 50, 40);
+const uint32_t BUDGET = packRgba(0, 0, 0);
 const uint32_t TEXT = packRgba(20, 20, 20);
 
 std::string label(double v) {
@@ -60,10 +60,16 @@ raster::Target plotFrameTimes(const std::vector<double>& frameMs, double budgetM
   const int S = 2;  // font scale
   drawText(t, 12, 10, title, TEXT, S);
 
-  double maxMs = budgetMs;
+  // The axis ends above the 95th percentile (and 1.5 budgets): a few cold or stalled frames
+  // must not flatten the rest. Frames above it are clipped, marked, and counted in the label.
+  std::vector<double> finite;
   for (double v : frameMs)
-    if (std::isfinite(v)) maxMs = std::max(maxMs, v);
-  const double top = niceCeil(maxMs * 1.05);
+    if (std::isfinite(v)) finite.push_back(v);
+  std::sort(finite.begin(), finite.end());
+  const double p95 = finite.empty() ? 0.0 : finite[std::min(finite.size() - 1, size_t(0.95 * double(finite.size())))];
+  const double maxMs = finite.empty() ? 0.0 : finite.back();
+  const double top = niceCeil(std::max({1.5 * budgetMs, 1.1 * p95, std::min(maxMs, 3.0 * budgetMs)}));
+  const size_t clipped = static_cast<size_t>(finite.end() - std::upper_bound(finite.begin(), finite.end(), top));
 
   // Top panel: frame time per frame.
   const int left = 70, right = t.width - 20;
@@ -86,16 +92,24 @@ raster::Target plotFrameTimes(const std::vector<double>& frameMs, double budgetM
     const int xb = std::max(xa + 1, a.x0 + 1 + static_cast<int>(int64_t(i + 1) * plotW / int64_t(n)));
     const int y = yOf(v);
     fillRect(t, xa, y, std::max(1, xb - xa - (xb - xa > 3 ? 1 : 0)), a.y1 - y, v > budgetMs ? LATE : BAR);
+    if (v > top) fillRect(t, xa, a.y0 + 1, std::max(1, xb - xa - (xb - xa > 3 ? 1 : 0)), 4, AXIS);  // clipped
+  }
+  if (clipped > 0) {
+    const std::string note = std::to_string(clipped) + " FRAMES ABOVE " + label(top) + " MS (CLIPPED, MAX " +
+                             label(maxMs) + " MS)";
+    drawText(t, a.x1 - textWidth(note, 1), a.y0 - 12, note, TEXT, 1);
   }
   dashedH(t, a.x0, a.x1, yOf(budgetMs), BUDGET);
-  drawText(t, a.x0 + 6, yOf(budgetMs) - 12, "BUDGET " + label(budgetMs) + " MS", BUDGET, 1);
+  const std::string budgetLabel = "BUDGET " + label(budgetMs) + " MS";
+  fillRect(t, a.x0 + 4, yOf(budgetMs) - 13, textWidth(budgetLabel, 1) + 4, 10, BACKGROUND);
+  drawText(t, a.x0 + 6, yOf(budgetMs) - 12, budgetLabel, BUDGET, 1);
   frame(t, a);
   drawText(t, a.x0, a.y1 + 6, "FRAME 0", TEXT, 1);
   const std::string last = std::to_string(n ? n - 1 : 0);
   drawText(t, a.x1 - textWidth(last, 1), a.y1 + 6, last, TEXT, 1);
   drawText(t, 8, a.y0 - 12, "MS", TEXT, 1);
 
-  // Bottom panel: histogram of frame times over [0, top).
+  // Bottom panel: histogram of frame times over [0, top); the last bin takes those above.
   const Panel b{left, a.y1 + 40, right, t.height - 30};
   const int bins = 40;
   std::vector<int> count(bins, 0);

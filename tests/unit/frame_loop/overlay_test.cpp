@@ -94,8 +94,9 @@ TEST(FrameTimePlot, LateFramesAreRedAndOnTimeFramesAreNot) {
   const raster::Target b = plotFrameTimes(late, 11.1, "TEST");
   EXPECT_EQ(a.width, 960);
   EXPECT_EQ(a.height, 600);
-  // The red budget line and label are in both; the late bar and histogram bin add red.
-  EXPECT_GT(countRed(b, 0, b.height), countRed(a, 0, a.height) + 100);
+  // Only late frames are red: the late bar and its histogram bin.
+  EXPECT_EQ(countRed(a, 0, a.height), 0);
+  EXPECT_GT(countRed(b, 0, b.height), 100);
   EXPECT_EQ(plotFrameTimes(late, 11.1, "TEST").colour, b.colour) << "deterministic";
   EXPECT_NO_THROW(plotFrameTimes({}, 11.1, "EMPTY"));
 }
