@@ -56,6 +56,11 @@ AndroidLayoutResult findAndroidHeadTrackerLayout(const HidReportDescriptor& d) {
       !takeField(d, ReportKind::Input, au::ANGULAR_VELOCITY, L.angularVelocity, 3, 32, r.error, "angular velocity") ||
       !takeField(d, ReportKind::Input, au::DISCONTINUITY, L.discontinuity, 1, 32, r.error, "discontinuity counter"))
     return r;
+  if (const HidField* id = d.find(ReportKind::Feature, au::PERSISTENT_UNIQUE_ID);
+      id && id->bitSize == 8 && id->count == 16) {
+    L.hasUniqueId = true;
+    L.uniqueId = *id;
+  }
   if (L.description.bitSize != 8) {
     r.error = "Android head tracker: the sensor description is not 8-bit characters";
     return r;
@@ -110,6 +115,36 @@ AndroidSensorDescription readAndroidSensorDescription(const AndroidHeadTrackerLa
     chars.push_back(uint8_t(*v));
   }
   return parseAndroidSensorDescription(chars);
+}
+
+AndroidUniqueId parseAndroidUniqueId(std::span<const uint8_t> b) {
+  AndroidUniqueId u;
+  if (b.size() != 16) return u;
+  std::copy(b.begin(), b.end(), u.bytes.begin());
+  const bool firstEightZero = std::all_of(b.begin(), b.begin() + 8, [](uint8_t c) { return c == 0; });
+  if (std::all_of(b.begin(), b.end(), [](uint8_t c) { return c == 0; })) {
+    u.kind = AndroidUniqueId::Kind::Standalone;
+  } else if (firstEightZero && b[8] == 'B' && b[9] == 'T') {
+    u.kind = AndroidUniqueId::Kind::Bluetooth;
+    std::copy(b.begin() + 10, b.end(), u.bluetoothAddress.begin());
+  } else if (b[8] & 0x80) {
+    u.kind = AndroidUniqueId::Kind::Uuid;
+  } else {
+    u.kind = AndroidUniqueId::Kind::Other;
+  }
+  return u;
+}
+
+AndroidUniqueId readAndroidUniqueId(const AndroidHeadTrackerLayout& L, std::span<const uint8_t> featureReport) {
+  if (!L.hasUniqueId) return {};
+  if (L.usesReportIds && (featureReport.empty() || featureReport[0] != L.uniqueId.reportId)) return {};
+  std::array<uint8_t, 16> b{};
+  for (uint32_t i = 0; i < 16; ++i) {
+    const auto v = readField(featureReport, L.uniqueId, i, L.usesReportIds);
+    if (!v) return {};
+    b[i] = uint8_t(*v);
+  }
+  return parseAndroidUniqueId(b);
 }
 
 std::vector<uint8_t> encodeAndroidControl(const AndroidHeadTrackerLayout& L, bool reporting, bool fullPower,
@@ -186,7 +221,9 @@ bool AndroidHeadTrackerDriver::start(HidDevice& device, double, std::string& err
     error = "cannot read the sensor description feature report: " + device.lastError();
     return false;
   }
-  mDescription = readAndroidSensorDescription(mLayout, std::span(feature).first(std::min(got.bytes, feature.size())));
+  const auto featureRead = std::span<const uint8_t>(feature).first(std::min(got.bytes, feature.size()));
+  mDescription = readAndroidSensorDescription(mLayout, featureRead);
+  mUniqueId = readAndroidUniqueId(mLayout, featureRead);
   if (!mDescription.ok) {
     error = "not an Android head tracker: sensor description '" + mDescription.text + "'";
     return false;

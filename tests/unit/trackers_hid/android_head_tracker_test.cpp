@@ -207,3 +207,41 @@ TEST(AndroidHeadTracker, ReconnectsAfterUnplugAndReEnumeration) {
 
 }  // namespace
 }  // namespace cavern::hid
+
+namespace cavern::hid {
+namespace {
+
+TEST(AndroidHeadTracker, PersistentUniqueIdForms) {
+  std::array<uint8_t, 16> b{};
+  EXPECT_EQ(parseAndroidUniqueId(b).kind, AndroidUniqueId::Kind::Standalone);
+  b[8] = 'B';
+  b[9] = 'T';
+  const uint8_t mac[6] = {0x00, 0x1A, 0x7D, 0xDA, 0x71, 0x13};
+  for (int i = 0; i < 6; ++i) b[std::size_t(10 + i)] = mac[i];
+  const auto bt = parseAndroidUniqueId(b);
+  EXPECT_EQ(bt.kind, AndroidUniqueId::Kind::Bluetooth);
+  EXPECT_EQ(bt.bluetoothAddress[1], 0x1A);
+  EXPECT_EQ(bt.bluetoothAddress[5], 0x13);
+  std::array<uint8_t, 16> uuid{};
+  uuid[0] = 0x12;
+  uuid[8] = 0x80;
+  EXPECT_EQ(parseAndroidUniqueId(uuid).kind, AndroidUniqueId::Kind::Uuid);
+  uuid[8] = 0x40;
+  EXPECT_EQ(parseAndroidUniqueId(uuid).kind, AndroidUniqueId::Kind::Other);
+  EXPECT_EQ(parseAndroidUniqueId(std::span<const uint8_t>(uuid).first(15)).kind, AndroidUniqueId::Kind::Absent);
+
+  // Read from feature report 2 after the description (bytes 24..39).
+  const auto p = parseHidReportDescriptor(androidHeadTrackerReferenceDescriptor());
+  const auto l = findAndroidHeadTrackerLayout(p.descriptor);
+  ASSERT_TRUE(l.ok);
+  EXPECT_TRUE(l.layout.hasUniqueId);
+  auto report = test::androidDescriptionReport();
+  EXPECT_EQ(readAndroidUniqueId(l.layout, report).kind, AndroidUniqueId::Kind::Standalone);
+  for (std::size_t i = 0; i < 16; ++i) report[24 + i] = b[i];
+  const auto fromReport = readAndroidUniqueId(l.layout, report);
+  EXPECT_EQ(fromReport.kind, AndroidUniqueId::Kind::Bluetooth);
+  EXPECT_EQ(fromReport.bluetoothAddress[2], 0x7D);
+}
+
+}  // namespace
+}  // namespace cavern::hid

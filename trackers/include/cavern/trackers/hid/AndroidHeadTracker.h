@@ -1,6 +1,7 @@
 // Android Head Tracker HID protocol v1.0: descriptor layout, sensor description, control report, input decoding.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -34,6 +35,8 @@ constexpr uint32_t DISCONTINUITY = extendedUsage(PAGE, 0x0546);     // Custom Va
 struct AndroidHeadTrackerLayout {
   bool usesReportIds = false;
   HidField description;      // Feature: Sensor Description, 8-bit ASCII
+  bool hasUniqueId = false;  // the Persistent Unique ID is optional
+  HidField uniqueId;         // Feature: 16 bytes
   HidField reportingState;   // Feature, array over {No Events, All Events}
   HidField powerState;       // Feature, array over {D4 Power Off, D0 Full Power}
   HidField reportInterval;   // Feature, variable; physical range in seconds after the unit exponent
@@ -62,6 +65,17 @@ AndroidSensorDescription parseAndroidSensorDescription(std::span<const uint8_t> 
 AndroidSensorDescription readAndroidSensorDescription(const AndroidHeadTrackerLayout& layout,
                                                       std::span<const uint8_t> featureReport);
 
+// The Persistent Unique ID: all zeros for a standalone tracker; 8 zero bytes, "BT" and a 6-byte
+// Bluetooth MAC for a tracker tied to an audio device; a UUID when the MSB of octet 8 is set.
+struct AndroidUniqueId {
+  enum class Kind { Absent, Standalone, Bluetooth, Uuid, Other } kind = Kind::Absent;
+  std::array<uint8_t, 16> bytes{};
+  std::array<uint8_t, 6> bluetoothAddress{};  // Kind::Bluetooth only, as sent
+};
+AndroidUniqueId parseAndroidUniqueId(std::span<const uint8_t> sixteenBytes);
+// Reads it out of the same feature report as the description (Absent when the layout has none).
+AndroidUniqueId readAndroidUniqueId(const AndroidHeadTrackerLayout& layout, std::span<const uint8_t> featureReport);
+
 // The control feature report (id + payload): reporting state, power state, interval in seconds
 // (converted through the descriptor's physical range and unit exponent, clamped to it).
 std::vector<uint8_t> encodeAndroidControl(const AndroidHeadTrackerLayout& layout, bool reporting, bool fullPower,
@@ -89,11 +103,13 @@ public:
   void stop(HidDevice& device) override;
   const AndroidHeadTrackerLayout& layout() const noexcept { return mLayout; }
   const AndroidSensorDescription& description() const noexcept { return mDescription; }
+  const AndroidUniqueId& uniqueId() const noexcept { return mUniqueId; }
 
 private:
   double mInterval;  // requested report interval, seconds
   AndroidHeadTrackerLayout mLayout;
   AndroidSensorDescription mDescription;
+  AndroidUniqueId mUniqueId;
   bool mStarted = false;
   bool mHaveCounter = false;
   uint32_t mLastCounter = 0;
