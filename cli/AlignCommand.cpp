@@ -233,15 +233,24 @@ int alignCommand(const std::vector<std::string>& argv) {
                windows ? presenter->describe().c_str() : ("images in " + out.string()).c_str(), state.eyes.ipd() * 1000);
   Frame frame;
   raster::Target warped;
+  Pose drawnHead;
+  EyeModel drawnEyes;
   size_t nextKey = 0;
   for (long k = 0; frames < 0 || k < frames; ++k) {
     const Pose head = track ? track->poseAt(track->startTime() + double(k) / display.viewer.rateHz) : fixedHead;
-    drawAlignmentFrame(display, state.eyes, head, pattern, frame);
-    for (WallEyeView& v : frame.views)
-      if (lenses[v.wall] && v.eye == lenses[v.wall]->lens().eye) {
-        lenses[v.wall]->apply(v.target, warped);
-        std::swap(v.target.colour, warped.colour);
-      }
+    // Redrawn only when the head or the eyes changed (the swap is the presenter's, or writeFrame's).
+    const bool same = k > 0 && head.position == drawnHead.position && head.orientation == drawnHead.orientation &&
+                      state.eyes.leftEyeInHead == drawnEyes.leftEyeInHead && state.eyes.rightEyeInHead == drawnEyes.rightEyeInHead;
+    if (!same) {
+      drawAlignmentFrame(display, state.eyes, head, pattern, frame);
+      for (WallEyeView& v : frame.views)
+        if (lenses[v.wall] && v.eye == lenses[v.wall]->lens().eye) {
+          lenses[v.wall]->apply(v.target, warped);
+          std::swap(v.target.colour, warped.colour);
+        }
+      drawnHead = head;
+      drawnEyes = state.eyes;
+    }
     PresentInput in;
     if (windows) {
       presenter->present(frame, uint64_t(k));
