@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "Args.h"
+#include "ClusterOptions.h"
 #include "Commands.h"
 #include "Embedded.h"
 #include "Resources.h"
@@ -23,6 +25,7 @@
 #include "cavern/present/ContactSheet.h"
 #include "cavern/present/ImageWriter.h"
 #include "cavern/trackers/ReplaySource.h"
+#include "cavern/trackers/TrackFormat.h"
 
 namespace cavern::cli {
 
@@ -33,7 +36,7 @@ namespace {
 const char* HELP_HEAD =
     "usage: cavern replay [--display FILE] [--scene FILE] [--track FILE] [--frames N | --seconds S]\n"
     "                     [--rate HZ] [--images all|every:K|none] [--out DIR] [--threads N]\n"
-    "                     [--samples 1|4|16] [--degrade] [--plot]\n"
+    "                     [--samples 1|4|16] [--degrade] [--plot] [--cluster ...]\n"
     "\n"
     "Replays a recorded head track: frame k uses the track at t = k / rate (a frame clock, not the\n"
     "wall clock), renders every wall and eye, and writes to DIR:\n"
@@ -47,7 +50,9 @@ const char* HELP_HEAD =
     "\n"
     "  --display FILE   display configuration (default: the shipped display_configs/cave4.json)\n";
 const char* HELP_TAIL =
-    "  --track FILE     head track CSV (default: the shipped trackers/data/default_track.csv)\n"
+    "  --track FILE     head track (default: the shipped trackers/data/default_track.csv): cavern's\n"
+    "                   CSV or an MMSys'18 orientation trace, told by content (the trace's head held\n"
+    "                   at the display's default head position); what was repaired is printed\n"
     "  --frames N       number of frames (default: the whole track)\n"
     "  --seconds S      replay S seconds of the track instead\n"
     "  --rate HZ        frame rate of the frame clock (default: the display's rate_hz, 90)\n"
@@ -61,8 +66,15 @@ const char* HELP_TAIL =
     "                   images then depend on this machine's speed\n"
     "  --quiet          no progress line\n";
 
-HeadTrack loadTrack(const std::optional<std::string>& file) {
-  if (file) return loadHeadTrack(*file);
+HeadTrack loadTrack(const std::optional<std::string>& file, const DisplayConfig& display) {
+  if (file) {
+    TrackLoadOptions o;
+    o.roomPosition = display.viewer.defaultHead.position;
+    o.roomUp = display.up;
+    LoadedTrack t = loadAnyTrack(*file, o);
+    std::fprintf(stderr, "track: %s\n", t.report.summary().c_str());
+    return std::move(t.track);
+  }
   if (auto p = findResource("trackers/data/default_track.csv")) return loadHeadTrack(*p);
   const std::string_view text = embeddedDefaultTrack();
   if (text.empty()) throw Error("no default head track in this build; give one with --track FILE");
@@ -87,13 +99,17 @@ std::string frameName(long k) {
 }  // namespace
 
 int replayCommand(const std::vector<std::string>& argv) {
-  const Args args = parseWithSceneOptions(
-      argv, {"display", "track", "frames", "seconds", "rate", "images", "out", "threads", "contact-frame", "samples"},
-      {"help", "quiet", "degrade", "plot"}, "replay");
+  std::vector<std::string> values = {"display", "track", "frames", "seconds", "rate",
+                                     "images", "out", "threads", "contact-frame", "samples"};
+  std::vector<std::string> flags = {"help", "quiet", "degrade", "plot"};
+  values.insert(values.end(), CLUSTER_VALUE_OPTIONS.begin(), CLUSTER_VALUE_OPTIONS.end());
+  flags.insert(flags.end(), CLUSTER_FLAG_OPTIONS.begin(), CLUSTER_FLAG_OPTIONS.end());
+  const Args args = parseWithSceneOptions(argv, values, flags, "replay");
   if (args.flag("help")) {
     std::fputs(HELP_HEAD, stdout);
     std::fputs(SCENE_OPTIONS_HELP, stdout);
     std::fputs(HELP_TAIL, stdout);
+    std::fputs(CLUSTER_OPTIONS_HELP, stdout);
     return 0;
   }
   if (args.has("frames") && args.has("seconds"))
@@ -102,7 +118,11 @@ int replayCommand(const std::vector<std::string>& argv) {
   const DisplayConfig display = loadDisplayOrDefault(args.value("display"));
   for (const std::string& n : display.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
   const Scene scene = loadSceneFromArgs(args, display);
-  HeadTrack track = loadTrack(args.value("track"));
+  std::optional<ClusterRun> cluster = startCluster(args, display);
+  const bool writer = !cluster || cluster->mpi->root();  // rank 0 writes the run's files
+  // In a cluster this process renders (and writes the images of) its own walls only.
+  const DisplayConfig& ownDisplay = cluster ? cluster->ownWalls : display;
+  HeadTrack track = loadTrack(args.value("track"), display);
   for (const std::string& w : track.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   if (track.up != display.up) track = track.withUp(display.up);
   ReplaySource source(std::move(track));
@@ -150,7 +170,7 @@ int replayCommand(const std::vector<std::string>& argv) {
   options.samples = samples;
   options.depth = false;
   options.ids = false;
-  FrameRenderer renderer(display, scene, options);
+  FrameRenderer renderer(ownDisplay, scene, options);
   // The frame clock: frame k at t = k / rate, every frame rendered (no re-presenting, so the
   // timings are the renderer's), degradation only when asked.
   FrameSchedulerOptions so;
@@ -161,13 +181,19 @@ int replayCommand(const std::vector<std::string>& argv) {
   so.reuseUnchanged = false;
   so.degradation.enabled = args.flag("degrade");
   ManualFrameClock frameClock;
+  long frameIndex = 0;
+  double syncMs = 0.0;
   FrameScheduler scheduler(
       renderer,
-      [&source](double t) {
+      [&](double t) {
         const PoseSample p = source.sample(t);
-        return HeadSample{p.pose, p.valid, p.age};
+        if (!cluster) return HeadSample{p.pose, p.valid, p.age};
+        // Rank 0's pose for every rank.
+        const Pose head = broadcastHead(*cluster, frameIndex, t, p.valid ? p.pose : display.viewer.defaultHead, syncMs);
+        return HeadSample{head, true, p.age};
       },
       nullptr, so, &frameClock);
+  std::vector<std::vector<RankFrameStats>> rankStats;  // rank 0: per frame, per rank
   const double budgetMs = 1000.0 / rate;
   std::vector<double> frameMs;
   frameMs.reserve(frames);
@@ -175,40 +201,79 @@ int replayCommand(const std::vector<std::string>& argv) {
   long imagesWritten = 0;
   const bool progress = !args.flag("quiet") && isatty(STDERR_FILENO);
 
-  std::ofstream csv(out / "frames.csv");
-  if (!csv) throw Error("cannot write " + (out / "frames.csv").string());
+  std::ofstream csv;
+  if (writer) {
+    csv.open(out / "frames.csv");
+    if (!csv) throw Error("cannot write " + (out / "frames.csv").string());
+  }
   csv << "frame,t_s";
   const std::vector<Eye> eyes = display.viewer.eyes.eyes();
-  for (const WallConfig& w : display.walls)
-    for (Eye e : eyes) csv << "," << w.output << "_" << eyeName(e) << "_ms";
+  if (cluster) {
+    for (int r = 0; r < cluster->mpi->size(); ++r)
+      csv << ",rank" << r << "_render_ms,rank" << r << "_barrier_ms,rank" << r << "_views";
+  } else {
+    for (const WallConfig& w : display.walls)
+      for (Eye e : eyes) csv << "," << w.output << "_" << eyeName(e) << "_ms";
+  }
   csv << ",total_ms,over_budget\n";
 
   std::fprintf(stderr, "cavern replay: %s (%zu walls x %zu eyes), scene %s (%u triangles), track %s; %ld frames at %g Hz -> %s\n",
                display.name.c_str(), display.walls.size(), eyes.size(), scene.source.c_str(), scene.primitiveCount(),
                source.track().file.c_str(), frames, rate, out.string().c_str());
   for (long k = 0; k < frames; ++k) {
+    frameIndex = k;
+    syncMs = 0.0;
     const FrameRecord& rec = scheduler.runFrame();
     const Frame& frame = scheduler.presentedFrame();
     const double t = rec.displayTime;
+    double barrierMs = 0.0;
+    if (cluster) {
+      if (k == cluster->stallFrame) {
+        std::fprintf(stderr, "cavern replay: %s stalls before the swap barrier of frame %ld (--cluster-stall)\n",
+                     cluster->mpi->describeRank(cluster->mpi->rank()).c_str(), k);
+        for (;;) pause();  // a hung node: only the job's abort ends it
+      }
+      barrierMs = cluster->sync->swapBarrier(k);  // every wall shows frame k together
+    }
+    const auto presentStart = std::chrono::steady_clock::now();
+    if (!noImages && (allImages || k % every == 0)) {
+      for (const WallEyeView& v : frame.views) {
+        const std::string name =
+            frameName(k) + "_" + ownDisplay.walls[v.wall].output + "_" + std::string(eyeName(v.eye));
+        writeColourPng(out / (name + ".png"), v.target);
+        if (args.flag("view-manifests")) std::ofstream(out / (name + ".view")) << viewManifest(v.view);
+        ++imagesWritten;
+      }
+    }
+    const double presentMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - presentStart).count();
+    if (cluster) {
+      RankFrameStats st;
+      st.frame = k;
+      st.renderMs = rec.renderMs;
+      st.presentMs = presentMs;
+      st.barrierWaitMs = barrierMs;
+      st.syncMs = syncMs;
+      st.viewsRendered = rec.viewsRasterized;
+      st.viewsSkipped = rec.viewsCleared + rec.viewsCopied;
+      std::vector<RankFrameStats> all = cluster->sync->gather(st);
+      if (writer) rankStats.push_back(std::move(all));
+    }
     frameMs.push_back(rec.totalMs);
     const bool over = rec.missed;
     if (over) late.push_back(k);
     csv << k << "," << jsonNumber(t);
-    for (double ms : rec.viewMs) csv << "," << formatFixed(ms, 4);
-    csv << "," << formatFixed(rec.totalMs, 4) << "," << (over ? 1 : 0) << "\n";
-
-    if (!noImages && (allImages || k % every == 0)) {
-      for (const WallEyeView& v : frame.views) {
-        const std::string name =
-            frameName(k) + "_" + display.walls[v.wall].output + "_" + std::string(eyeName(v.eye)) + ".png";
-        writeColourPng(out / name, v.target);
-        ++imagesWritten;
-      }
+    if (cluster && writer) {
+      for (const RankFrameStats& r : rankStats.back())
+        csv << "," << formatFixed(r.renderMs, 4) << "," << formatFixed(r.barrierWaitMs, 4) << "," << r.viewsRendered;
+    } else {
+      for (double ms : rec.viewMs) csv << "," << formatFixed(ms, 4);
     }
-    if (k == contactFrame) {
+    csv << "," << formatFixed(rec.totalMs, 4) << "," << (over ? 1 : 0) << "\n";
+    if (k == contactFrame && writer) {
       std::vector<ContactSheetTile> tiles;
       for (const WallEyeView& v : frame.views)
-        tiles.push_back({&v.target, display.walls[v.wall].output + " / " + std::string(eyeName(v.eye)) +
+        tiles.push_back({&v.target, ownDisplay.walls[v.wall].output + " / " + std::string(eyeName(v.eye)) +
                                         (v.view.visible ? "" : " (not visible)")});
       char title[160];
       std::snprintf(title, sizeof title, "cavern replay  %s  frame %ld  t = %.3f s", display.name.c_str(), k, t);
@@ -220,6 +285,7 @@ int replayCommand(const std::vector<std::string>& argv) {
   }
   if (progress) std::fprintf(stderr, "\n");
   csv.close();
+  if (!writer) return 0;  // rank 0 writes the run's figures
 
   char plotTitle[200];
   std::snprintf(plotTitle, sizeof plotTitle, "CAVERN REPLAY  %s  %ld FRAMES AT %g HZ", display.name.c_str(), frames, rate);
@@ -240,7 +306,34 @@ int replayCommand(const std::vector<std::string>& argv) {
      << ",\n  \"degrade\": " << (so.degradation.enabled ? "true" : "false")
      << ",\n  \"frames_degraded\": " << degradedFrames << ",\n  \"threads\": " << threads << ",\n  \"samples\": " << samples << ",\n  \"images_written\": " << imagesWritten
      << ",\n  \"display\": " << jsonQuote(display.file) << ",\n  \"track\": " << jsonQuote(source.track().file)
-     << ",\n  \"scene\": " << jsonQuote(scene.source) << "\n}\n";
+     << ",\n  \"scene\": " << jsonQuote(scene.source);
+  if (cluster) {
+    // Per rank: host, walls, and what it did (render, barrier wait, views rasterized): a slow
+    // node shows as a high render time and the others' barrier waits.
+    js << ",\n  \"cluster\": {\"ranks\": " << cluster->mpi->size() << ", \"per_rank\": [";
+    for (int r = 0; r < cluster->mpi->size(); ++r) {
+      std::vector<double> render, barrier, sync;
+      long views = 0, skipped = 0;
+      for (const auto& f : rankStats) {
+        render.push_back(f[r].renderMs);
+        barrier.push_back(f[r].barrierWaitMs);
+        sync.push_back(f[r].syncMs);
+        views += f[r].viewsRendered;
+        skipped += f[r].viewsSkipped;
+      }
+      js << (r ? ", " : "") << "\n    {\"rank\": " << r << ", \"host\": " << jsonQuote(cluster->mpi->host(r)) << ", \"walls\": [";
+      for (size_t i = 0; i < cluster->assignment.wallsOfRank[r].size(); ++i)
+        js << (i ? ", " : "") << jsonQuote(display.walls[cluster->assignment.wallsOfRank[r][i]].name);
+      js << "], \"views_rasterized\": " << views << ", \"views_skipped\": " << skipped
+         << ", \"render_ms_p50\": " << jsonNumber(percentile(render, 50))
+         << ", \"render_ms_p99\": " << jsonNumber(percentile(render, 99))
+         << ", \"barrier_wait_ms_p50\": " << jsonNumber(percentile(barrier, 50))
+         << ", \"barrier_wait_ms_p99\": " << jsonNumber(percentile(barrier, 99))
+         << ", \"sync_ms_p50\": " << jsonNumber(percentile(sync, 50)) << "}";
+    }
+    js << "]}";
+  }
+  js << "\n}\n";
   js.close();
   std::printf("%ld frames, %zu views each: frame time p50 %.2f ms, p95 %.2f ms, p99 %.2f ms, max %.2f ms\n", frames,
               scheduler.renderedFrame().views.size(), p50, p95, p99, maxMs);

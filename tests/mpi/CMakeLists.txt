@@ -15,3 +15,23 @@ add_test(NAME mpi_stall_named COMMAND ${CAVERN_MPIRUN} -np 3 $<TARGET_FILE:clust
          --frames 20 --timeout 1.5 --stall-rank 2 --stall-frame 5)
 set_tests_properties(mpi_stall_named PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 120
   PASS_REGULAR_EXPRESSION "swap barrier of frame 5: rank 2 \\(host [^)]+\\) did not arrive within 1.5 s")
+
+# `cavern replay --cluster` through mpirun: bit-identical to one process for 1, 2, 3 ranks, and
+# the one-ulp control fails the comparison (tests/mpi/ClusterReplayTest.cmake).
+string(REPLACE ";" "\\;" _mpirun_arg "${CAVERN_MPIRUN}")
+add_test(NAME mpi_replay_bit_identical
+  COMMAND ${CMAKE_COMMAND} -DCAVERN=$<TARGET_FILE:cavern> "-DMPIRUN=${_mpirun_arg}"
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/replay_work -P ${CMAKE_CURRENT_SOURCE_DIR}/ClusterReplayTest.cmake)
+set_tests_properties(mpi_replay_bit_identical PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 600)
+# A rank that stalls in the CLI: rank 0 names it and its host, and the job ends.
+add_test(NAME mpi_replay_stall_named COMMAND ${CAVERN_MPIRUN} -np 2 $<TARGET_FILE:cavern> replay --cluster
+         --frames 4 --images none --threads 1 --quiet --barrier-timeout 1.5 --cluster-stall 1:2
+         --out ${CMAKE_CURRENT_BINARY_DIR}/stall_work)
+set_tests_properties(mpi_replay_stall_named PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "swap barrier of frame 2: rank 1 \\(host [^)]+\\) did not arrive within 1.5 s")
+# A wall assigned to a rank that does not run is reported at start-up.
+add_test(NAME mpi_replay_wall_without_rank COMMAND ${CAVERN_MPIRUN} -np 2 $<TARGET_FILE:cavern> replay --cluster
+         --frames 1 --images none --quiet --cluster-assign "0:front,left;1:right;2:floor"
+         --out ${CMAKE_CURRENT_BINARY_DIR}/norank_work)
+set_tests_properties(mpi_replay_wall_without_rank PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "wall \"floor\" is assigned to rank 2 .*only 2 rank\\(s\\) run")
