@@ -61,6 +61,15 @@ struct LivePoseSample {
   double gap = 0.0;       // seconds since the newest measurement (= sample.age)
 };
 
+// Per measurement (on the render thread, at the next sample()): the followed body only; finite
+// pose and unit quaternion or rejected; its host time from the device clock (ClockMapper: the
+// device's own latency taken out, so the time is the measurement's, not the report's) or the
+// driver's hostTime; later than the previous one or rejected (a device mapping that moved back
+// by at most 5 ms keeps the order); calibrated to roomFromHead; a changed discontinuity counter,
+// a gap over staleAge or a jump over jumpDistance restarts filter and predictor; One Euro; the
+// predictor's velocity estimates updated. Per sample(hostTime): the horizon is hostTime minus the
+// newest measurement's time (so transport and device latency are predicted over) plus
+// extraHorizon, and, with a filter, its lag up to maxLagCompensation; stale beyond staleAge.
 class LiveSource final : public PoseSource, public MeasurementSink {
 public:
   explicit LiveSource(LiveSourceOptions options = {});
