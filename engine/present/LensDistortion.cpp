@@ -44,26 +44,32 @@ const SrgbTables& srgb() {
   return t;
 }
 
-// Bilinear sample of one channel (0 R, 1 G, 2 B) of an RGBA8 sRGB image at continuous pixel
-// coordinates (x, y), in linear light, clamped to the edge texels.
-float sampleLinear(const raster::Target& t, int channel, double x, double y, const float* decode) noexcept {
-  const double fx = std::clamp(x - 0.5, 0.0, double(t.width - 1));
-  const double fy = std::clamp(y - 0.5, 0.0, double(t.height - 1));
-  const int x0 = std::min(int(fx), t.width - 1), y0 = std::min(int(fy), t.height - 1);
-  const int x1 = std::min(x0 + 1, t.width - 1), y1 = std::min(y0 + 1, t.height - 1);
+// Bilinear sample of one channel (byte `shift` / 8: 0 R, 1 G, 2 B) of a width x height RGBA8 sRGB
+// image at continuous pixel coordinates (x, y), in linear light, clamped to the edge texels.
+inline float sampleLinear(const uint32_t* px, int width, int height, int shift, double x, double y,
+                          const float* decode) noexcept {
+  const double fx = std::min(std::max(x - 0.5, 0.0), double(width - 1));
+  const double fy = std::min(std::max(y - 0.5, 0.0), double(height - 1));
+  const int x0 = int(fx), y0 = int(fy);
+  const int x1 = x0 + (x0 < width - 1), y1 = y0 + (y0 < height - 1);
   const float tx = float(fx - x0), ty = float(fy - y0);
-  const int shift = 8 * channel;
-  auto at = [&](int xi, int yi) { return decode[(t.colour[size_t(yi) * t.width + xi] >> shift) & 0xFFu]; };
-  const float top = at(x0, y0) + tx * (at(x1, y0) - at(x0, y0));
-  const float bottom = at(x0, y1) + tx * (at(x1, y1) - at(x0, y1));
+  const uint32_t* r0 = px + size_t(y0) * width;
+  const uint32_t* r1 = px + size_t(y1) * width;
+  const float a = decode[(r0[x0] >> shift) & 0xFFu], b = decode[(r0[x1] >> shift) & 0xFFu];
+  const float c = decode[(r1[x0] >> shift) & 0xFFu], d = decode[(r1[x1] >> shift) & 0xFFu];
+  const float top = a + tx * (b - a), bottom = c + tx * (d - c);
   return top + ty * (bottom - top);
 }
 
-uint32_t encodePixel(const float linear[3], const std::vector<uint8_t>& encode) noexcept {
+inline float sampleLinear(const raster::Target& t, int channel, double x, double y, const float* decode) noexcept {
+  return sampleLinear(t.colour.data(), t.width, t.height, 8 * channel, x, y, decode);
+}
+
+inline uint32_t encodePixel(const float linear[3], const uint8_t* encode) noexcept {
   uint32_t px = 0xFF000000u;
   for (int c = 0; c < 3; ++c) {
-    const float v = std::clamp(linear[c], 0.0f, 1.0f);
-    px |= uint32_t(encode[size_t(std::lround(v * 65535.0f))]) << (8 * c);
+    const float v = std::min(std::max(linear[c], 0.0f), 1.0f);
+    px |= uint32_t(encode[int(v * 65535.0f + 0.5f)]) << (8 * c);
   }
   return px;
 }
@@ -197,6 +203,8 @@ void LensWarp::apply(const raster::Target& rendered, raster::Target& panel, int 
   const SrgbTables& t = srgb();
   const std::array<double, 4>& k = mLens.coefficients;
   const double inv = 1.0 / mLens.warpScale;
+  const uint32_t* src = rendered.colour.data();
+  const uint8_t* enc = t.encode.data();
   rowBegin = std::max(rowBegin, 0);
   rowEnd = std::min(rowEnd, mHeight);
   for (int y = rowBegin; y < rowEnd; ++y) {
@@ -220,9 +228,9 @@ void LensWarp::apply(const raster::Target& rendered, raster::Target& panel, int 
       float lin[3];
       for (int c = 0; c < 3; ++c) {
         const double sc = mLens.chromatic[c] * s;
-        lin[c] = sampleLinear(rendered, c, mCentrePx.x + sc * ex, mCentrePx.y + sc * ey, t.decode);
+        lin[c] = sampleLinear(src, mWidth, mHeight, 8 * c, mCentrePx.x + sc * ex, mCentrePx.y + sc * ey, t.decode);
       }
-      out[x] = encodePixel(lin, t.encode);
+      out[x] = encodePixel(lin, enc);
     }
   }
 }
@@ -245,7 +253,7 @@ void LensWarp::unwarp(const raster::Target& panel, raster::Target& image) const 
         lin[c] = inside ? sampleLinear(panel, c, p->x, p->y, t.decode) : 0.0f;
         any = any || inside;
       }
-      if (any) image.colour[size_t(y) * mWidth + x] = encodePixel(lin, t.encode);
+      if (any) image.colour[size_t(y) * mWidth + x] = encodePixel(lin, t.encode.data());
     }
 }
 
