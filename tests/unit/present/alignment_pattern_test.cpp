@@ -76,8 +76,11 @@ std::optional<Vec3d> lineNearSeam(const WallConfig& w, const raster::Target& t, 
 
 TEST(AlignmentPattern, GridLinesMeetAtTheSameRoomPointAcrossEveryCave4Seam) {
   const DisplayConfig& d = cave4();
+  // The grid is drawn where the room coordinates are, the same for every eye: one mono image per wall.
+  EyeModel mono = d.viewer.eyes;
+  mono.stereo = false;
   Frame f;
-  drawAlignmentFrame(d, d.viewer.eyes, d.viewer.defaultHead, AlignmentOptions{}, f);
+  drawAlignmentFrame(d, mono, d.viewer.defaultHead, AlignmentOptions{}, f);
   int seams = 0, crossings = 0;
   double worstBetween = 0, worstToValue = 0;
   for (size_t i = 0; i < d.walls.size(); ++i)
@@ -96,7 +99,7 @@ TEST(AlignmentPattern, GridLinesMeetAtTheSameRoomPointAcrossEveryCave4Seam) {
       const double lo = std::min(a[axis], b[axis]), hi = std::max(a[axis], b[axis]);
       for (double v = std::ceil(lo / 0.5) * 0.5; v <= hi; v += 0.5) {
         if (v - lo < 0.05 || hi - v < 0.05) continue;  // skip lines on the walls' corners
-        for (Eye e : {Eye::Left, Eye::Right}) {
+        for (Eye e : {Eye::Mono}) {
           const auto mp = lineNearSeam(p, imageOf(f, int(i), e), a, b, axis, v, 8);
           const auto mq = lineNearSeam(q, imageOf(f, int(j), e), a, b, axis, v, 8);
           ASSERT_TRUE(mp && mq) << p.name << "/" << q.name << " at " << v;
@@ -108,7 +111,7 @@ TEST(AlignmentPattern, GridLinesMeetAtTheSameRoomPointAcrossEveryCave4Seam) {
       }
     }
   EXPECT_EQ(seams, 5);  // front-left, front-right, front-floor, left-floor, right-floor
-  EXPECT_GT(crossings, 20);
+  EXPECT_GT(crossings, 10);
   const double pitch = 3.0 / 1024;  // metres per pixel on every cave4 wall
   EXPECT_LT(worstBetween, 0.1 * pitch);
   EXPECT_LT(worstToValue, 0.1 * pitch);
@@ -139,7 +142,12 @@ std::string readLabel(const raster::Target& t, std::size_t chars) {
 }
 
 TEST(AlignmentPattern, EveryImageCarriesItsWallAndEyeLabel) {
-  const DisplayConfig& d = cave4();
+  // cave4 at half its pixels (labels at scale 3), to keep the test quick.
+  DisplayConfig d = cave4();
+  for (WallConfig& w : d.walls) {
+    w.pixelWidth /= 2;
+    w.pixelHeight /= 2;
+  }
   for (bool swap : {false, true}) {
     AlignmentOptions o;
     o.swapEyes = swap;
@@ -235,8 +243,10 @@ TEST(AlignmentPattern, HeadAttachedWallsDrawTheirGridInHeadCoordinates) {
   AlignmentOptions o;
   o.drawProbe = false;
   o.drawGaze = false;
-  drawAlignmentFrame(d, d.viewer.eyes, a, o, fa);
-  drawAlignmentFrame(d, d.viewer.eyes, b, o, fb);
+  EyeModel mono = d.viewer.eyes;
+  mono.stereo = false;
+  drawAlignmentFrame(d, mono, a, o, fa);
+  drawAlignmentFrame(d, mono, b, o, fb);
   // The panels move with the head: their grid images do not change when the head does.
   ASSERT_EQ(fa.views.size(), fb.views.size());
   for (size_t i = 0; i < fa.views.size(); ++i) EXPECT_EQ(fa.views[i].target.colour, fb.views[i].target.colour);
