@@ -1,6 +1,7 @@
 // Starts a cluster replay: MPI, wall assignment, the per-frame head broadcast and the view manifests.
 #include "ClusterOptions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -59,12 +60,16 @@ std::optional<ClusterRun> startCluster(const Args& args, const DisplayConfig& di
   return c;
 }
 
-Pose broadcastHead(ClusterRun& c, int64_t frame, double displayTime, const Pose& rank0Head, double& syncMs) {
+ClusterDecision broadcastFrame(ClusterRun& c, int64_t frame, double displayTime, const Pose& rank0Head,
+                               const NavigationTransform& nav, double& syncMs) {
   ClusterFrameState s;
   if (c.mpi->root()) {
     s.frame = frame;
     s.displayTime = displayTime;
     s.setHead(rank0Head);
+    const Quatd r = nav.rotation();
+    const double n[8] = {nav.translation.x, nav.translation.y, nav.translation.z, r.w, r.x, r.y, nav.yaw, nav.scale};
+    std::copy(n, n + 8, s.navigation);
   }
   syncMs += c.sync->broadcast(s);
   if (s.frame != frame) c.mpi->abort("frame state for frame " + std::to_string(s.frame) + " arrived at frame " + std::to_string(frame));
@@ -72,7 +77,13 @@ Pose broadcastHead(ClusterRun& c, int64_t frame, double displayTime, const Pose&
   // One ulp of a metre (2^-52 m): the smallest change that survives adding the eye offsets (one
   // ulp of a coordinate near 0 would be a denormal, lost at once).
   if (c.perturb) head.position.x += std::nextafter(1.0, 2.0) - 1.0;
-  return head;
+  ClusterDecision d;
+  d.head = head;
+  d.navigation = nav;  // the up axis is every rank's own (the same display config)
+  d.navigation.translation = Vec3d(s.navigation[0], s.navigation[1], s.navigation[2]);
+  d.navigation.yaw = s.navigation[6];
+  d.navigation.scale = s.navigation[7];
+  return d;
 }
 
 std::string viewManifest(const ViewSpec& v) {

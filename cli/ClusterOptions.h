@@ -11,6 +11,7 @@
 #include "cavern/cluster/WallAssignment.h"
 #include "cavern/display/DisplayConfig.h"
 #include "cavern/display/ViewSpec.h"
+#include "cavern/nav/NavigationTransform.h"
 
 namespace cavern::cli {
 
@@ -48,8 +49,13 @@ struct ClusterRun {
 // a problem (a wall without a rank, a bad option) rank 0 prints it and all throw Error.
 std::optional<ClusterRun> startCluster(const Args& args, const DisplayConfig& display);
 
-// The head pose rank 0 decided for frame k, on every rank (rank 0 passes its own).
-Pose broadcastHead(ClusterRun& c, int64_t frame, double displayTime, const Pose& rank0Head, double& syncMs);
+// What rank 0 decided for frame k (head pose, navigation), on every rank (rank 0 passes its own).
+struct ClusterDecision {
+  Pose head;
+  NavigationTransform navigation;
+};
+ClusterDecision broadcastFrame(ClusterRun& c, int64_t frame, double displayTime, const Pose& rank0Head,
+                               const NavigationTransform& rank0Navigation, double& syncMs);
 
 // Hexadecimal floats of a view's eye and clip-from-room matrix: equal text means equal bits.
 std::string viewManifest(const ViewSpec& view);

@@ -26,6 +26,7 @@
 #include "cavern/present/ImageWriter.h"
 #include "cavern/trackers/ReplaySource.h"
 #include "cavern/trackers/TrackFormat.h"
+#include "cavern/app/AppRuntime.h"
 
 namespace cavern::cli {
 
@@ -53,6 +54,8 @@ const char* HELP_TAIL =
     "  --track FILE     head track (default: the shipped trackers/data/default_track.csv): cavern's\n"
     "                   CSV or an MMSys'18 orientation trace, told by content (the trace's head held\n"
     "                   at the display's default head position); what was repaired is printed\n"
+    "  --navigation FILE  a navigation.csv (written by `cavern run` and applications): frame k's\n"
+    "                   room-from-scene transform moves the scene (in a cluster: rank 0's, broadcast)\n"
     "  --frames N       number of frames (default: the whole track)\n"
     "  --seconds S      replay S seconds of the track instead\n"
     "  --rate HZ        frame rate of the frame clock (default: the display's rate_hz, 90)\n"
@@ -99,7 +102,7 @@ std::string frameName(long k) {
 }  // namespace
 
 int replayCommand(const std::vector<std::string>& argv) {
-  std::vector<std::string> values = {"display", "track", "frames", "seconds", "rate",
+  std::vector<std::string> values = {"display", "track", "navigation", "frames", "seconds", "rate",
                                      "images", "out", "threads", "contact-frame", "samples"};
   std::vector<std::string> flags = {"help", "quiet", "degrade", "plot"};
   values.insert(values.end(), CLUSTER_VALUE_OPTIONS.begin(), CLUSTER_VALUE_OPTIONS.end());
@@ -117,7 +120,12 @@ int replayCommand(const std::vector<std::string>& argv) {
 
   const DisplayConfig display = loadDisplayOrDefault(args.value("display"));
   for (const std::string& n : display.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
-  const Scene scene = loadSceneFromArgs(args, display);
+  Scene scene = loadSceneFromArgs(args, display);
+  // Navigation replay: instances placed at roomFromScene(frame) * their scene placement.
+  std::function<std::optional<NavigationTransform>(uint64_t)> navigationTrack;
+  if (auto f = args.value("navigation")) navigationTrack = readNavigationTrack(*f);
+  std::vector<Mat4d> sceneFromModel;
+  for (const Instance& in : scene.instances) sceneFromModel.push_back(in.roomFromModel);
   std::optional<ClusterRun> cluster = startCluster(args, display);
   const bool writer = !cluster || cluster->mpi->root();  // rank 0 writes the run's files
   // In a cluster this process renders (and writes the images of) its own walls only.
@@ -181,18 +189,13 @@ int replayCommand(const std::vector<std::string>& argv) {
   so.reuseUnchanged = false;
   so.degradation.enabled = args.flag("degrade");
   ManualFrameClock frameClock;
-  long frameIndex = 0;
+  // Frame k's head (and navigation) are decided before the frame runs: from the track at
+  // t = k / rate, or in a cluster from rank 0's broadcast.
+  HeadSample frameHead;
   double syncMs = 0.0;
-  FrameScheduler scheduler(
-      renderer,
-      [&](double t) {
-        const PoseSample p = source.sample(t);
-        if (!cluster) return HeadSample{p.pose, p.valid, p.age};
-        // Rank 0's pose for every rank.
-        const Pose head = broadcastHead(*cluster, frameIndex, t, p.valid ? p.pose : display.viewer.defaultHead, syncMs);
-        return HeadSample{head, true, p.age};
-      },
-      nullptr, so, &frameClock);
+  FrameScheduler scheduler(renderer, [&](double) { return frameHead; }, nullptr, so, &frameClock);
+  NavigationTransform appliedNavigation;
+  appliedNavigation.up = upVector(display.up);
   std::vector<std::vector<RankFrameStats>> rankStats;  // rank 0: per frame, per rank
   const double budgetMs = 1000.0 / rate;
   std::vector<double> frameMs;
@@ -221,8 +224,29 @@ int replayCommand(const std::vector<std::string>& argv) {
                display.name.c_str(), display.walls.size(), eyes.size(), scene.source.c_str(), scene.primitiveCount(),
                source.track().file.c_str(), frames, rate, out.string().c_str());
   for (long k = 0; k < frames; ++k) {
-    frameIndex = k;
     syncMs = 0.0;
+    const double frameTime = so.startTime + double(k) / rate;  // the scheduler's frame clock
+    const PoseSample p = source.sample(frameTime);
+    frameHead = HeadSample{p.pose, p.valid, p.age};
+    NavigationTransform navigation = appliedNavigation;
+    if (navigationTrack)
+      if (auto t = navigationTrack(static_cast<uint64_t>(k))) navigation.translation = t->translation, navigation.yaw = t->yaw,
+                                                             navigation.scale = t->scale;
+    if (cluster) {
+      // Rank 0's pose and navigation for every rank.
+      const ClusterDecision d = broadcastFrame(*cluster, k, frameTime, p.valid ? p.pose : display.viewer.defaultHead,
+                                               navigation, syncMs);
+      frameHead = HeadSample{d.head, true, p.age};
+      navigation = d.navigation;
+    }
+    if (navigation.translation != appliedNavigation.translation || navigation.yaw != appliedNavigation.yaw ||
+        navigation.scale != appliedNavigation.scale) {
+      const Mat4d roomFromScene = navigation.roomFromScene();
+      for (std::size_t i = 0; i < scene.instances.size(); ++i)
+        scene.instances[i].roomFromModel = roomFromScene * sceneFromModel[i];
+      renderer.sceneChanged(SceneChange{});
+      appliedNavigation = navigation;
+    }
     const FrameRecord& rec = scheduler.runFrame();
     const Frame& frame = scheduler.presentedFrame();
     const double t = rec.displayTime;

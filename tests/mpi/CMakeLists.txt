@@ -21,7 +21,7 @@ set_tests_properties(mpi_stall_named PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEO
 string(REPLACE ";" "\\;" _mpirun_arg "${CAVERN_MPIRUN}")
 add_test(NAME mpi_replay_bit_identical
   COMMAND ${CMAKE_COMMAND} -DCAVERN=$<TARGET_FILE:cavern> "-DMPIRUN=${_mpirun_arg}"
-          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/replay_work -P ${CMAKE_CURRENT_SOURCE_DIR}/ClusterReplayTest.cmake)
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/replay_work -DNAVIGATION=${PROJECT_SOURCE_DIR}/tests/data/tracks/navigation_small.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/ClusterReplayTest.cmake)
 set_tests_properties(mpi_replay_bit_identical PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 600)
 # A rank that stalls in the CLI: rank 0 names it and its host, and the job ends.
 add_test(NAME mpi_replay_stall_named COMMAND ${CAVERN_MPIRUN} -np 2 $<TARGET_FILE:cavern> replay --cluster

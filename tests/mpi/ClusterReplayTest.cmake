@@ -1,8 +1,9 @@
 # Cluster replay determinism (cmake -P): frame_NNNNN_<wall>_<eye>.png and .view of N ranks are
 # byte-identical to one process's, for N = 1, 2, 3; each rank rasterized only its own walls; a
 # run whose rank 1 moves the head by one ulp of a metre must fail the comparison (the control).
-#   -DCAVERN=... -DMPIRUN="mpirun;--allow-run-as-root;..." -DWORK=dir
-set(args replay --frames 3 --images all --view-manifests --threads 1 --quiet)
+#   -DCAVERN=... -DMPIRUN="mpirun;--allow-run-as-root;..." -DWORK=dir -DNAVIGATION=navigation.csv
+# (the navigation moves the scene in frames 1 and 2: rank 0 reads it and broadcasts it)
+set(args replay --frames 3 --images all --view-manifests --threads 1 --quiet --navigation ${NAVIGATION})
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 

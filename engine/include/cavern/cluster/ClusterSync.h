@@ -10,14 +10,15 @@
 namespace cavern {
 
 // Everything rank 0 decides for one frame and every rank needs to render it identically. Sent as
-// bytes: every node of a cluster runs the same build on the same architecture (the rasterizer's
-// SIMD path must match too, or images would not be bit-identical anyway).
+// bytes: every node of a cluster runs a build for the same architecture (byte order, double
+// layout); the rasterizer's AVX2 and SSE2 paths give the same bits, so nodes may differ there.
 struct ClusterFrameState {
   int64_t frame = 0;
   double displayTime = 0.0;        // seconds on the frame clock (replay: frame / rate)
   double headPosition[3] = {0, 0, 0};          // roomFromHead, metres
   double headOrientation[4] = {1, 0, 0, 0};    // w, x, y, z
-  double navigation[8] = {0, 0, 0, 1, 0, 0, 0, 1};  // roomFromScene: translation xyz, rotation wxyz, scale
+  // roomFromScene: translation xyz, rotation about up as w x y (informative), yaw (radians), scale.
+  double navigation[8] = {0, 0, 0, 1, 0, 0, 0, 1};
   uint64_t sceneVersion = 0;       // bumped by rank 0 for every scene change (payload follows)
   int32_t samples = 1;             // anti-aliasing samples rank 0's degradation chose
   float resolutionScale = 1.0f;    // resolution scale rank 0's degradation chose
