@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "cavern/app/AppRuntime.h"
@@ -10,6 +11,7 @@
 #include "cavern/display/DisplayConfig.h"
 #include "cavern/scene/DefaultScene.h"
 #include "cavern/scene/GltfLoader.h"
+#include "cavern/trackers/LiveSourceFromConfig.h"
 #include "cavern/trackers/TrackerSpec.h"
 
 namespace demo {
@@ -28,7 +30,7 @@ inline const char* OPTIONS_HELP =
 
 // Fills `o` from argv; returns false (after printing why) on a bad option.
 inline bool parse(int argc, char** argv, cavern::AppOptions& o, std::string& display, std::string& scene,
-                  const char* usage) {
+                  std::optional<cavern::TrackerSpec>& head, const char* usage) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -46,7 +48,7 @@ inline bool parse(int argc, char** argv, cavern::AppOptions& o, std::string& dis
     } else if (a == "--scene") {
       scene = value();
     } else if (a == "--tracker") {
-      o.head = cavern::openTracker(cavern::parseTrackerSpec(value()));
+      head = cavern::parseTrackerSpec(value());
     } else if (a == "--wand") {
       o.wand = cavern::parseTrackerSpec(value());
     } else if (a == "--frames") {
@@ -69,6 +71,15 @@ inline bool parse(int argc, char** argv, cavern::AppOptions& o, std::string& dis
     }
   }
   return true;
+}
+
+// Opens the head tracker with the display's tracking calibration and filters ("tracking").
+inline void openHead(cavern::AppOptions& o, const std::optional<cavern::TrackerSpec>& spec) {
+  if (!spec) return;
+  cavern::TrackerOpenOptions to;
+  to.live = cavern::liveSourceOptionsFrom(o.display.tracking, o.display.viewer.tracking, o.display.file, &o.display.notes);
+  o.head = cavern::openTracker(*spec, to);
+  o.headTimesFromStart = spec->kind == cavern::TrackerKind::Replay;
 }
 
 }  // namespace demo

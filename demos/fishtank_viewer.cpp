@@ -48,9 +48,11 @@ int main(int argc, char** argv) {
     cavern::AppOptions o;
     o.title = "fish-tank viewer";
     o.out = "fishtank_out";
+    std::optional<cavern::TrackerSpec> head;
     std::string display = CAVERN_SOURCE_DIR "/display_configs/fishtank.json", scene;
-    if (!demo::parse(argc, argv, o, display, scene, "usage: demo_fishtank_viewer [options]\n")) return 2;
+    if (!demo::parse(argc, argv, o, display, scene, head, "usage: demo_fishtank_viewer [options]\n")) return 2;
     o.display = cavern::loadDisplayConfig(display);
+    demo::openHead(o, head);
     // The scene fills a 25 cm box just behind the monitor's centre.
     cavern::Placement place;
     place.boxSize = 0.25;

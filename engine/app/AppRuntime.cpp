@@ -22,6 +22,7 @@
 #include "cavern/present/ImagePresenter.h"
 #include "cavern/present/WindowPresenter.h"
 #include "cavern/trackers/LiveSource.h"
+#include "cavern/trackers/LiveSourceFromConfig.h"
 #include "cavern/trackers/Measurement.h"
 
 namespace cavern {
@@ -164,7 +165,10 @@ int runApplication(Application& app, AppOptions o) {
   std::unique_ptr<ControllerSink> wandSink;
   std::unique_ptr<TrackerDriver> wandDriver;
   if (o.wand) {
-    LiveSourceOptions lo;
+    // The display's tracking calibration and filters, without the head's sensor offset.
+    LiveSourceOptions lo = liveSourceOptionsFrom(display.tracking, display.viewer.tracking, display.file);
+    lo.calibration.sensorFromHead = Pose{};
+    lo.name = "wand";
     if (o.wand->body) lo.body = *o.wand->body;
     wandLive = std::make_unique<LiveSource>(lo);
     wandSink = std::make_unique<ControllerSink>(*wandLive);
