@@ -46,7 +46,7 @@ cavern_module(cavern_cluster ${CMAKE_CURRENT_SOURCE_DIR}/cluster)
 target_link_libraries(cavern_cluster PUBLIC cavern_display cavern_math PRIVATE MPI::MPI_CXX)
 
 cavern_module(cavern_present ${CMAKE_CURRENT_SOURCE_DIR}/present)
-target_link_libraries(cavern_present PUBLIC cavern_frame cavern_raster PRIVATE PkgConfig::OIIO glfw $<IF:$<TARGET_EXISTS:OpenGL::GL>,OpenGL::GL,GL>)
+target_link_libraries(cavern_present PUBLIC cavern_frame cavern_raster PRIVATE PkgConfig::OIIO glfw OpenGL::GL)
 
 # cavern_app: the application runtime (frame loop, presenters, navigation, wand, scene edits);
 # with the CLI and the demos, the only place trackers meet the engine.
