@@ -210,6 +210,7 @@ public:
     // and prediction), after the walls so they can refer to them by name.
     if (const JsonValue* o = root.find("outputs")) cfg.outputs = readOutputsSection(*o, section("/outputs"));
     if (const JsonValue* t = root.find("tracking")) cfg.tracking = readTrackingSection(*t, section("/tracking"));
+    if (cfg.outputs.given) resolveOutputs(cfg);  // bind "outputs" to the walls; errors name file, line, field
     if (const JsonValue* c = root.find("cluster")) {
       std::vector<std::string> names;
       for (const WallConfig& w : cfg.walls) names.push_back(w.name);
