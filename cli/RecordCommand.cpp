@@ -136,7 +136,7 @@ int recordCommand(const std::vector<std::string>& argv) {
   const TrackerSpec spec = parseTrackerSpec(*specText);
   if (spec.kind == TrackerKind::Replay || spec.kind == TrackerKind::Hid)
     throw Error("cavern record: " + std::string(trackerKindName(spec.kind)) +
-                ": trackers cannot be recorded yet; record a network tracker (dtrack:, opentrack:, vrpn:)");
+                ": trackers cannot be recorded yet; record a network tracker (dtrack:, opentrack:, vrpn:, natnet:)");
 
   RecordingSink sink(spec.body);
   gInterrupted.store(false);
