@@ -19,6 +19,11 @@ HotplugMonitor::HotplugMonitor(UsbBackend& usb, hid::HidBackend& hid, Measuremen
 
 HotplugMonitor::~HotplugMonitor() { mUsb.setHotplugHandler(nullptr); }
 
+bool HotplugMonitor::wanted(const char* driver) const {
+  return mOptions.drivers.empty() ||
+         std::find(mOptions.drivers.begin(), mOptions.drivers.end(), std::string(driver)) != mOptions.drivers.end();
+}
+
 bool HotplugMonitor::isOpen(const std::string& usbId) const {
   return std::any_of(mOpen.begin(), mOpen.end(), [&](const auto& o) { return o->summary.usbId == usbId; });
 }
@@ -28,7 +33,7 @@ bool HotplugMonitor::openViaHidraw(const UsbDeviceInfo& device) {
   for (const hid::HidDeviceInfo& d : mHid.enumerate(device.vendorId, device.productId)) {
     if (d.bus == "bluetooth" || d.bus == "i2c" || d.bus == "spi") continue;  // not this USB device
     const hid::HidDriverEntry* e = hid::matchHidDriver(d);
-    if (!e || !e->make) continue;
+    if (!e || !e->make || !wanted(e->driver)) continue;
     hid::HidSelector sel;
     sel.path = d.path;
     auto o = std::make_unique<Open>();
@@ -68,7 +73,7 @@ bool HotplugMonitor::openViaLibusb(const UsbDeviceInfo& device) {
   const UsbInterfaceInfo* itf = e && e->interfaceNumber >= 0 ? device.interface(e->interfaceNumber) : device.firstHidInterface();
   if (!itf || itf->interruptIn == 0) return false;
   if (!e) e = probeByDescriptor(mUsb, device, *itf);
-  if (!e) return false;
+  if (!e || !wanted(e->driver)) return false;
   hid::HidDeviceInfo info;
   info.path = "libusb:" + device.id() + ":" + std::to_string(itf->number);
   info.vendorId = device.vendorId;
@@ -123,7 +128,7 @@ void HotplugMonitor::start(double now) {
   for (const hid::HidDeviceInfo& d : mHid.enumerate()) {
     if (d.bus == "usb" && mUsb.available()) continue;  // seen through USB above
     const hid::HidDriverEntry* e = hid::matchHidDriver(d);
-    if (!e || !e->make) continue;
+    if (!e || !e->make || !wanted(e->driver)) continue;
     hid::HidSelector sel;
     sel.path = d.path;
     auto o = std::make_unique<Open>();

@@ -23,6 +23,7 @@ public:
     // opened with raw interrupt transfers instead (libusb detaches the kernel driver meanwhile).
     double hidrawGraceSeconds = 2.0;
     bool rawFallback = true;
+    std::vector<std::string> drivers;  // only these drivers are opened (empty: every driver)
   };
   struct Tracker {
     std::string usbId;     // "bus-address", or "hidraw" for devices found without USB
@@ -53,6 +54,7 @@ private:
   bool openViaHidraw(const UsbDeviceInfo& device);
   bool openViaLibusb(const UsbDeviceInfo& device);
   bool isOpen(const std::string& usbId) const;
+  bool wanted(const char* driver) const;
 
   UsbBackend& mUsb;
   hid::HidBackend& mHid;
