@@ -256,7 +256,7 @@ int runApplication(Application& app, AppOptions o) {
       wand.present = s.valid;
       wand.roomFromWand = s.pose;
       wand.buttons = wandSink->buttons(axes, axisCount);
-    } else {
+    } else if (o.desktopWand) {
       wand.present = true;
       wand.roomFromWand = Pose{lastHead.transformPoint(Vec3d(0.08, -0.12, -0.05)), lastHead.orientation};
       wand.buttons = held(input, Key::G) ? 1u : 0u;
