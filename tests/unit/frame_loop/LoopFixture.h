@@ -57,4 +57,21 @@ inline Scene quadScene(Vec3d centre, double size = 0.5) {
   return s;
 }
 
+// Four quads (side `size`), one 1.2 m in front of the head (0, 0.65, 0.3) towards each wall of
+// smallCave (front, left, right, floor), each facing the head: every view draws something, and
+// cheaply (8 triangles), for tests that run many frames.
+inline Scene fourQuadScene(double size = 0.6) {
+  Scene s = quadScene(Vec3d(0.0, 0.65, -0.9), size);
+  const auto place = [&](Vec3d centre, Vec3d xAxis, Vec3d yAxis, Vec3d zAxis) {
+    Instance i = s.instances[0];
+    i.roomFromModel = Mat4d(Vec4d(xAxis, 0.0), Vec4d(yAxis, 0.0), Vec4d(zAxis, 0.0), Vec4d(centre, 1.0));
+    i.firstPrimitiveId = static_cast<uint32_t>(2 * s.instances.size());
+    s.instances.push_back(i);
+  };
+  place(Vec3d(-0.9, 0.65, 0.3), Vec3d(0, 0, -1), Vec3d(0, 1, 0), Vec3d(1, 0, 0));   // left, facing +x
+  place(Vec3d(0.9, 0.65, 0.3), Vec3d(0, 0, 1), Vec3d(0, 1, 0), Vec3d(-1, 0, 0));    // right, facing -x
+  place(Vec3d(0.0, -0.55, 0.3), Vec3d(1, 0, 0), Vec3d(0, 0, -1), Vec3d(0, 1, 0));   // floor, facing +y
+  return s;
+}
+
 }  // namespace cavern::loopfixture

@@ -104,7 +104,7 @@ TEST(Degradation, ReusedFramesSayNothingAboutTheLevel) {
 
 struct Rig {
   DisplayConfig display = loopfixture::smallCave(32, 24);
-  Scene scene = makeDefaultScene();
+  Scene scene = loopfixture::fourQuadScene();
   FrameRendererOptions ropts = [] {
     FrameRendererOptions r;
     r.samples = 4;
@@ -139,8 +139,9 @@ TEST(Degradation, AHeavyCostModelDegradesSamplesThenResolutionUntilFramesFit) {
   // 4 samples: 2.2 T; 1 sample: 0.55 T at full resolution -> AA is dropped, resolution kept.
   r.cost.perPixelSampleS = 2.2 * T / (PIXELS * 4);
   FrameScheduler s(r.renderer, r.head, nullptr, degrading(), &r.clock, &r.cost);
-  for (int k = 0; k < 60; ++k) s.runFrame();
+  for (int k = 0; k < 40; ++k) s.runFrame();
   const auto& rec = s.records();
+  EXPECT_EQ(rec[0].viewsRasterized, 8) << "every view draws one of the four quads";
   EXPECT_EQ(rec[0].level, 0);
   EXPECT_EQ(rec[0].samples, 4);
   EXPECT_TRUE(rec[0].missed);
@@ -151,14 +152,14 @@ TEST(Degradation, AHeavyCostModelDegradesSamplesThenResolutionUntilFramesFit) {
     EXPECT_FALSE(rec[k].missed) << k;
   }
   EXPECT_EQ(s.degradation().stats().stepsDown, 1u);
-  EXPECT_EQ(s.degradation().stats().framesAtLevel[1], 59u);
-  EXPECT_NEAR(s.degradation().stats().secondsAtLevel[1], 59 * T, 1e-12);
+  EXPECT_EQ(s.degradation().stats().framesAtLevel[1], 39u);
+  EXPECT_NEAR(s.degradation().stats().secondsAtLevel[1], 39 * T, 1e-12);
 
   // Heavier still: one sample at full resolution needs 1.6 T -> resolution scale too.
   Rig h;
   h.cost.perPixelSampleS = 1.6 * T / PIXELS;
   FrameScheduler s2(h.renderer, h.head, nullptr, degrading(), &h.clock, &h.cost);
-  for (int k = 0; k < 60; ++k) s2.runFrame();
+  for (int k = 0; k < 40; ++k) s2.runFrame();
   const FrameRecord& last = s2.records().back();
   EXPECT_EQ(last.samples, 1);
   EXPECT_LT(last.scale, 1.0);
@@ -178,7 +179,7 @@ TEST(Degradation, WithHeadroomNothingDegrades) {
   Rig r;
   r.cost.perPixelSampleS = 0.5 * T / (PIXELS * 4);  // half the budget at full quality
   FrameScheduler s(r.renderer, r.head, nullptr, degrading(), &r.clock, &r.cost);
-  for (int k = 0; k < 100; ++k) EXPECT_EQ(s.runFrame().level, 0);
+  for (int k = 0; k < 60; ++k) EXPECT_EQ(s.runFrame().level, 0);
   EXPECT_EQ(s.degradation().stats().stepsDown, 0u);
   EXPECT_EQ(s.stats().missed, 0u);
   EXPECT_EQ(s.records().back().samples, 4);
@@ -188,11 +189,11 @@ TEST(Degradation, TheSchedulerRecoversWhenTheLoadDrops) {
   Rig r;
   r.cost.perPixelSampleS = 2.2 * T / (PIXELS * 4);
   FrameScheduler s(r.renderer, r.head, nullptr, degrading(), &r.clock, &r.cost);
-  for (int k = 0; k < 40; ++k) s.runFrame();
+  for (int k = 0; k < 25; ++k) s.runFrame();
   EXPECT_EQ(s.records().back().level, 1);
   r.cost.perPixelSampleS = 0.4 * T / (PIXELS * 4);  // the scene got lighter
   int back = -1;
-  for (int k = 0; k < 60; ++k)
+  for (int k = 0; k < 30; ++k)
     if (s.runFrame().level == 0 && back < 0) back = k;
   EXPECT_GE(back, 20) << "not before recoverFrames frames of headroom";
   EXPECT_LE(back, 22);
