@@ -51,3 +51,6 @@ endif()
 
 add_subdirectory(mpi)  # cluster tests through mpirun
 add_subdirectory(install)  # the installed package, used by a project outside cavern
+if(TARGET test_window)
+  add_dependencies(test_window cavern)  # run_window_test runs the CLI in a window
+endif()
