@@ -112,7 +112,7 @@ TEST(RecordReplay, LiveDTrackStreamRecordsThePosesSentAndReplaysBitIdentically) 
     EXPECT_NEAR(r[3], p.mm[2] / 1000.0, 1e-9) << k;
     // Quaternion of a turn a about +y: (cos a/2, 0, sin a/2, 0), up to sign.
     const double h = p.angleDeg * M_PI / 360.0;
-    const double sign = r[4] < 0 ? -1.0 : 1.0;
+    const double sign = r[4] * std::cos(h) + r[6] * std::sin(h) < 0 ? -1.0 : 1.0;  // q and -q: one rotation
     EXPECT_NEAR(sign * r[4], std::cos(h), 2e-6) << k;
     EXPECT_NEAR(sign * r[5], 0.0, 2e-6) << k;
     EXPECT_NEAR(sign * r[6], std::sin(h), 2e-6) << k;
