@@ -6,6 +6,7 @@
 #include "cavern/base/Error.h"
 #include "cavern/trackers/ReplaySource.h"
 #include "cavern/trackers/TrackerSpec.h"
+#include "cavern/trackers/hid/HidTrackerSource.h"
 #include "cavern/trackers/net/LiveTracker.h"
 #include "cavern/trackers/net/DTrackDecoder.h"
 #include "cavern/trackers/net/NatNetDecoder.h"
@@ -61,10 +62,13 @@ std::unique_ptr<TrackerDriver> openTrackerDriver(const TrackerSpec& spec, Measur
 
 std::unique_ptr<PoseSource> openTracker(const TrackerSpec& spec, const TrackerOpenOptions& options) {
   if (spec.kind == TrackerKind::Replay) return std::make_unique<ReplaySource>(loadHeadTrack(spec.device));
-  // ---- hid: HID/USB trackers (helper H's drivers): build the HID driver + a LiveSource here, ----
-  // ---- like the network case below (the driver pushes into the LiveSource).                 ----
-  if (spec.kind == TrackerKind::Hid)
-    throw Error("tracker spec '" + spec.text + "': hid: trackers are not wired into openTracker yet");
+  // hid: the HID/USB drivers (trackers/hid) feeding a LiveSource on their own thread.
+  if (spec.kind == TrackerKind::Hid) {
+    LiveSourceOptions live = options.live;
+    if (spec.body) live.body = *spec.body;
+    if (live.name == "live") live.name = spec.text;
+    return hid::openHidTracker(spec.device, spec.options, std::move(live));
+  }
   LiveSourceOptions live = options.live;
   if (spec.body) live.body = *spec.body;
   if (live.name == "live") live.name = spec.text;
