@@ -20,6 +20,7 @@
 #include "cavern/frame/SimulatedHead.h"
 #include "cavern/math/Quaternion.h"
 #include "cavern/present/ImagePresenter.h"
+#include "cavern/present/LensDistortion.h"
 #include "cavern/present/WindowPresenter.h"
 #include "cavern/trackers/LiveSource.h"
 #include "cavern/trackers/LiveSourceFromConfig.h"
@@ -226,9 +227,33 @@ int runApplication(Application& app, AppOptions o) {
       return HeadSample{simulated.roomFromHead(), true, o.frameClock ? 0.0 : std::max(0.0, displayTime - lastPoll)};
     };
   }
+  // HMD-style walls with a lens: each eye's image is pre-warped for its lens before it is shown.
+  std::vector<std::optional<LensWarp>> lenses(display.walls.size());
+  bool anyLens = false;
+  for (std::size_t w = 0; w < display.walls.size(); ++w)
+    if (display.walls[w].lens && display.walls[w].lens->given) {
+      lenses[w] = LensWarp::forWall(display.walls[w]);
+      anyLens = true;
+    }
+  Frame warped;
+  raster::Target panel;
   Presenter* shown = presenter.get();
   FrameScheduler scheduler(
-      renderer, headAt, [shown](const Frame& f, uint64_t n) { shown->present(f, n); }, so, &clock);
+      renderer, headAt,
+      [&, shown](const Frame& f, uint64_t n) {
+        if (!anyLens) {
+          shown->present(f, n);
+          return;
+        }
+        warped = f;
+        for (WallEyeView& v : warped.views)
+          if (lenses[v.wall] && v.eye == lenses[v.wall]->lens().eye) {
+            lenses[v.wall]->apply(v.target, panel);
+            std::swap(v.target.colour, panel.colour);
+          }
+        shown->present(warped, n);
+      },
+      so, &clock);
 
   std::ofstream navCsv(o.out / "navigation.csv");
   navCsv << "# cavern navigation track: roomFromScene per frame (translation metres, yaw radians about up, scale)\n"

@@ -538,7 +538,12 @@ private:
     w.screen = checked.screen;
     w.residuals = checked.residuals;
     if (!checked.note.empty()) mNotes.push_back(checked.note);
-    if (const JsonValue* lens = v.find("lens")) w.lens = readLensSection(*lens, section(jsonPointer(path, "lens")));
+    if (const JsonValue* lens = v.find("lens")) {
+      if (!w.headAttached)
+        fail(lens->line, jsonPointer(path, "lens"),
+             "a lens belongs to a head-attached wall (\"attached_to\": \"head\"); remove it or attach the wall to the head");
+      w.lens = readLensSection(*lens, section(jsonPointer(path, "lens")));
+    }
     return w;
   }
 

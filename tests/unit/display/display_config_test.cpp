@@ -508,3 +508,24 @@ TEST(DisplayConfig, ShippedHmdScreensAreHeadAttachedAndMoveWithTheHead) {
 
 }  // namespace
 }  // namespace cavern
+
+namespace cavern {
+namespace {
+
+// A lens pre-warps what an eye sees through a head-mounted optic: on a room-fixed wall it is a
+// mistake, reported at its line and field.
+TEST(DisplayConfig, ALensOnARoomWallIsRejected) {
+  std::string text = MINIMAL;
+  text.replace(text.find("\"resolution\""), 0, "\"lens\": {}, ");
+  try {
+    parseDisplayConfig(text, "lens.json");
+    FAIL() << "a lens on a room wall was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 7);
+    EXPECT_EQ(e.path(), "/walls/0/lens");
+    EXPECT_NE(e.problem().find("head-attached"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace cavern
