@@ -19,6 +19,7 @@
 #include "cavern/frame/FrameScheduler.h"
 #include "cavern/frame/SimulatedHead.h"
 #include "cavern/math/Quaternion.h"
+#include "cavern/present/AlignmentPattern.h"
 #include "cavern/present/ImagePresenter.h"
 #include "cavern/present/LensDistortion.h"
 #include "cavern/present/WindowPresenter.h"
@@ -237,15 +238,19 @@ int runApplication(Application& app, AppOptions o) {
     }
   Frame warped;
   raster::Target panel;
+  bool alignMode = false;
   Presenter* shown = presenter.get();
   FrameScheduler scheduler(
       renderer, headAt,
       [&, shown](const Frame& f, uint64_t n) {
-        if (!anyLens) {
+        if (!anyLens && !alignMode) {
           shown->present(f, n);
           return;
         }
-        warped = f;
+        if (alignMode)  // F2: the alignment patterns (cavern align) for the frame's head, instead of the scene
+          drawAlignmentFrame(display, display.viewer.eyes, f.roomFromHead, AlignmentOptions{}, warped);
+        else
+          warped = f;
         for (WallEyeView& v : warped.views)
           if (lenses[v.wall] && v.eye == lenses[v.wall]->lens().eye) {
             lenses[v.wall]->apply(v.target, panel);
@@ -349,6 +354,10 @@ int runApplication(Application& app, AppOptions o) {
     if (!o.script) input = presenter->poll();
     lastPoll = clock.now();
     if (pressed(input, Key::O)) scheduler.setOverlay(!scheduler.overlay());
+    if (pressed(input, Key::F2)) {
+      alignMode = !alignMode;
+      scheduler.sceneChanged();  // the next frame is presented anew
+    }
     if (!o.head) simulated.update(headInput(input), lastDisplay < 0 ? 0.0 : r.displayTime - lastDisplay);
     lastHead = o.head ? scheduler.renderedFrame().roomFromHead : simulated.roomFromHead();
     if (lastDisplay < 0) firstDisplay = r.displayTime;
