@@ -66,6 +66,9 @@ const char* HELP_TAIL =
     "                   points at; gaze: the head's gaze is the wand (G is its button)\n"
     "  --keys SCRIPT    scripted keys (headless tests): KEY:FROM-TO[,...], e.g. \"I:0-30,Tab:31\"\n"
     "  --navigation FILE  replay a navigation.csv instead of navigating\n"
+    "  --navigator HID  a 3Dconnexion SpaceMouse for 6-DoF navigation (HID selector: 046d:c626,\n"
+    "                   path:/dev/hidraw3, serial:S; see cavern trackers list): push to travel,\n"
+    "                   twist to turn\n"
     "  --quiet          no progress line\n";
 
 // `cavern run` is the application runtime with no application of its own.
@@ -75,7 +78,7 @@ class NoApplication final : public Application {};
 
 int runCommand(const std::vector<std::string>& argv) {
   const Args args = parseWithSceneOptions(
-      argv, {"display", "tracker", "frames", "seconds", "out", "rate", "threads", "samples", "wand", "keys", "navigation"},
+      argv, {"display", "tracker", "frames", "seconds", "out", "rate", "threads", "samples", "wand", "keys", "navigation", "navigator"},
       {"help", "headless", "no-degrade", "overlay", "save-frames", "quiet"}, "run");
   if (args.flag("help")) {
     std::fputs(HELP_HEAD, stdout);
@@ -108,6 +111,7 @@ int runCommand(const std::vector<std::string>& argv) {
     o.desktopWand = false;  // no wand ray unless asked for
   }
   if (auto keys = args.value("keys")) o.script = parseKeyScript(*keys);
+  if (auto nav = args.value("navigator")) o.navigator = *nav;
   if (auto nav = args.value("navigation")) o.navigationTrack = readNavigationTrack(*nav);
 
   // Arguments checked: load what the run needs.

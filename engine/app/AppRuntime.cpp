@@ -10,6 +10,7 @@
 #include <fstream>
 #include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "cavern/app/RunReport.h"
 #include "cavern/base/Error.h"
@@ -24,6 +25,9 @@
 #include "cavern/present/LensDistortion.h"
 #include "cavern/present/WindowPresenter.h"
 #include "cavern/trackers/LiveSource.h"
+#include "cavern/trackers/hid/HidTrackerSession.h"
+#include "cavern/trackers/hid/HidTransport.h"
+#include "cavern/trackers/hid/SpaceMouse.h"
 #include "cavern/trackers/LiveSourceFromConfig.h"
 #include "cavern/trackers/Measurement.h"
 
@@ -102,6 +106,33 @@ private:
   int mAxisCount = 0;
 };
 
+// Keeps the newest axes and buttons of a 6-DoF navigation device (SpaceMouse).
+class AxesSink final : public MeasurementSink {
+public:
+  void push(const TrackerMeasurement& m) override {
+    if (m.axisCount < 6) return;
+    std::lock_guard<std::mutex> lock(mMutex);
+    std::copy(m.axes, m.axes + 6, mAxes);
+  }
+  void reject(const char*) override {}
+  void axes(float out[6]) const {
+    std::lock_guard<std::mutex> lock(mMutex);
+    std::copy(mAxes, mAxes + 6, out);
+  }
+
+private:
+  mutable std::mutex mMutex;
+  float mAxes[6] = {0, 0, 0, 0, 0, 0};
+};
+
+// SpaceMouse deflections (HID axes: x right, y towards the user, z down; rx ry rz about them)
+// as navigation rates in the head's frame (x right, y up, z backwards): pushing the cap moves the
+// user that way, twisting it about its vertical turns.
+void addSixDof(const float a[6], NavigationInput& n) {
+  n.travel += Vec3d(a[0], -a[2], a[1]);
+  n.turn -= a[5];
+}
+
 // The wand's ray: a thin unlit bar from the wand's origin along its -z, one metre long (scaled
 // per frame to the hit or to 3 m).
 Mesh rayMesh() {
@@ -175,6 +206,21 @@ int runApplication(Application& app, AppOptions o) {
     wandLive = std::make_unique<LiveSource>(lo);
     wandSink = std::make_unique<ControllerSink>(*wandLive);
     wandDriver = openTrackerDriver(*o.wand, *wandSink);
+  }
+
+  // A SpaceMouse for navigation, on its own thread (reconnects after an unplug).
+  AxesSink sixDof;
+  std::unique_ptr<hid::HidBackend> hidBackend;
+  std::unique_ptr<hid::HidTrackerSession> sixDofSession;
+  std::jthread sixDofThread;
+  if (!o.navigator.empty()) {
+    const hid::HidSelectorParse sel = hid::parseHidSelector(o.navigator);
+    if (!sel.ok) throw Error("--navigator " + o.navigator + ": " + sel.error);
+    hidBackend = hid::makeHidapiBackend();
+    sixDofSession = std::make_unique<hid::HidTrackerSession>(*hidBackend, sel.selector,
+                                                             std::make_unique<hid::SpaceMouseDriver>(), sixDof,
+                                                             hid::HidTrackerSession::Options{});
+    sixDofThread = std::jthread([s = sixDofSession.get()](std::stop_token stop) { s->run(stop); });
   }
 
   // Presentation.
@@ -304,7 +350,13 @@ int runApplication(Application& app, AppOptions o) {
         navigator.setMode(navigator.mode() == NavigationMode::Fly    ? NavigationMode::Walk
                           : navigator.mode() == NavigationMode::Walk ? NavigationMode::Orbit
                                                                      : NavigationMode::Fly);
-      navigator.update(dt, navigationInput(input, wand, axes, axisCount), lastHead,
+      NavigationInput navInput = navigationInput(input, wand, axes, axisCount);
+      if (sixDofSession) {
+        float a6[6];
+        sixDof.axes(a6);
+        addSixDof(a6, navInput);
+      }
+      navigator.update(dt, navInput, lastHead,
                        [&](const Vec3d& from, const Vec3d& dir) -> std::optional<double> {
                          // Ground below, in scene units: the picker works in the room frame.
                          const NavigationTransform& t = navigator.transform();
@@ -369,6 +421,10 @@ int runApplication(Application& app, AppOptions o) {
   }
   if (progress) std::fprintf(stderr, "\n");
   app.shutdown();
+  if (sixDofThread.joinable()) {
+    sixDofThread.request_stop();
+    sixDofThread.join();
+  }
   if (wandDriver) wandDriver.reset();
   if (o.writeReport) {
     RunReportInfo info;

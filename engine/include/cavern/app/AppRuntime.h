@@ -20,6 +20,8 @@ struct AppOptions {
   bool headTimesFromStart = false;     // the head source counts seconds from the run's start (replay)
   std::optional<TrackerSpec> wand;     // wand body (e.g. dtrack:5000?body=2); none: the head's gaze
   bool desktopWand = true;             // without a wand body: the head's gaze is the wand (ray drawn)
+  std::string navigator;               // a SpaceMouse for 6-DoF navigation: a HID selector ("046d:c626",
+                                       // "path:/dev/hidraw3"); empty: none
   long frames = -1;                    // < 0: until the windows close (headless: one second)
   double rateHz = 0.0;                 // 0: the display's rate
   bool headless = false;               // no windows (also when DISPLAY is unset)
