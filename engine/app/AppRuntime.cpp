@@ -285,6 +285,8 @@ int runApplication(Application& app, AppOptions o) {
   Frame warped;
   raster::Target panel;
   bool alignMode = false;
+  StereoPacking packing = StereoPacking::Mono;  // P cycles from here
+  bool swapEyes = false;
   Presenter* shown = presenter.get();
   FrameScheduler scheduler(
       renderer, headAt,
@@ -406,6 +408,18 @@ int runApplication(Application& app, AppOptions o) {
     if (!o.script) input = presenter->poll();
     lastPoll = clock.now();
     if (pressed(input, Key::O)) scheduler.setOverlay(!scheduler.overlay());
+    if (pressed(input, Key::P)) {  // the next stereo packing on every output (P cycles through them all)
+      packing = static_cast<StereoPacking>((static_cast<int>(packing) + 1) % static_cast<int>(StereoPacking::Count));
+      const std::string what = presenter->setPacking(packing);
+      std::fprintf(stderr, "packing: %s%s%s\n", std::string(packingName(packing)).c_str(), what.empty() ? "" : ": ",
+                   what.c_str());
+      scheduler.sceneChanged();
+    }
+    if (pressed(input, Key::F3)) {  // swap the eyes on every output
+      swapEyes = !swapEyes;
+      presenter->setSwapEyes(swapEyes);
+      scheduler.sceneChanged();
+    }
     if (pressed(input, Key::F2)) {
       alignMode = !alignMode;
       scheduler.sceneChanged();  // the next frame is presented anew

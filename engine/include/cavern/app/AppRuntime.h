@@ -44,7 +44,8 @@ struct AppOptions {
 // Keys: the simulated head as `cavern run --help` says (W/S/A/D, arrows, Q/E, C, Shift, Space,
 // left-drag looks); navigation: I/K forward/back, right-drag turns (x) and travels (y),
 // Minus/Plus zoom, Tab cycles fly / walk / orbit; G is the desktop wand's button; O toggles the
-// overlay; F2 toggles the alignment patterns (as `cavern align` draws them); Escape ends. Writes out/navigation.csv (the navigation transform per frame), which
+// overlay; F2 toggles the alignment patterns (as `cavern align` draws them); P cycles the stereo
+// packing of every output, F3 swaps the eyes; Escape ends. Writes out/navigation.csv (the navigation transform per frame), which
 // readNavigationTrack turns back into a navigationTrack. Returns the process exit status.
 int runApplication(Application& app, AppOptions options);
 
