@@ -41,7 +41,8 @@ TEST(OpenTracker, ReplaySpecGivesAReplaySourceAndMissingFilesFail) {
   EXPECT_THROW(openTracker(parseTrackerSpec("replay:/nonexistent/track.csv")), InputError);
   auto r = openTracker(parseTrackerSpec(std::string("replay:") + CAVERN_SOURCE_DIR + "/trackers/data/default_track.csv"));
   EXPECT_TRUE(r->sample(0.0).valid);
-  EXPECT_THROW(openTracker(parseTrackerSpec("hid:any")), Error);
+  // hid: goes to the HID drivers: a selector that names no device form is refused there.
+  EXPECT_THROW(openTracker(parseTrackerSpec("hid:not-a-selector")), Error);
 }
 
 }  // namespace
