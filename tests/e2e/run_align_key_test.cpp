@@ -28,7 +28,7 @@ TEST(RunAlignKey, F2ShowsTheAlignmentPatternsUntilPressedAgain) {
 namespace cavern::e2e {
 namespace {
 
-// P steps every output's packing: mono -> left only -> right only. The right eye's image differs
+// P steps every output's packing: mono -> left -> right. The right eye's image differs
 // from the mono one (the eyes are 63 mm apart); F3 swaps the eyes back to the left eye's image.
 TEST(RunPackingKeys, PCyclesThePackingAndF3SwapsTheEyes) {
   const auto plain = freshTempDir("run_packing_plain"), cycled = freshTempDir("run_packing_cycled");
@@ -36,7 +36,7 @@ TEST(RunPackingKeys, PCyclesThePackingAndF3SwapsTheEyes) {
   ASSERT_EQ(runCavern(common + plain.string()).exitCode, 0);
   const CommandResult r = runCavern(common + cycled.string() + " --keys P:0,P:1,F3:2");
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find("packing: right_only"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("packing: right"), std::string::npos) << r.output;
   auto frame = [](const std::filesystem::path& dir, int k) {
     return readFile(dir / "frames" / ("front_00000" + std::to_string(k) + ".png"));
   };
