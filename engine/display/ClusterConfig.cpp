@@ -17,16 +17,6 @@ const std::vector<std::string_view> NODE_FIELDS = {"rank", "host", "walls"};
 
 std::string field(const std::string& path, std::string_view key) { return path + "/" + std::string(key); }
 
-void checkFields(const JsonValue& obj, const std::string& path, const std::vector<std::string_view>& allowed,
-                 const std::string& file, const std::string& what) {
-  for (const JsonMember& m : obj.members) {
-    if (std::find(allowed.begin(), allowed.end(), m.key) != allowed.end()) continue;
-    std::string problem = "unknown field \"" + m.key + "\" in " + what + "; the fields are " + config::quotedList(allowed);
-    if (auto near = config::nearestName(m.key, allowed)) problem += "; did you mean \"" + *near + "\"?";
-    throw InputError(file, m.line, field(path, m.key), problem);
-  }
-}
-
 }  // namespace
 
 ClusterConfig readClusterSection(const JsonValue& section, const ConfigSectionContext& where,
@@ -35,7 +25,7 @@ ClusterConfig readClusterSection(const JsonValue& section, const ConfigSectionCo
   if (!section.isObject())
     throw InputError(file, section.line, where.path, "expected an object {\"nodes\": [...]}, found " +
                                                          std::string(jsonTypeName(section.type)));
-  checkFields(section, where.path, CLUSTER_FIELDS, file, "\"cluster\"");
+  config::checkFields(section, file, where.path, CLUSTER_FIELDS, "\"cluster\"");
   ClusterConfig c;
   c.given = true;
   if (const JsonValue* t = section.find("barrier_timeout_s")) {
@@ -52,7 +42,7 @@ ClusterConfig readClusterSection(const JsonValue& section, const ConfigSectionCo
       const JsonValue& n = nodes->items[i];
       const std::string ip = np + "/" + std::to_string(i);
       if (!n.isObject()) throw InputError(file, n.line, ip, "expected an object {\"rank\": 0, \"walls\": [\"front\"]}");
-      checkFields(n, ip, NODE_FIELDS, file, "a cluster node");
+      config::checkFields(n, file, ip, NODE_FIELDS, "a cluster node");
       ClusterNodeConfig node;
       node.line = n.line;
       const JsonValue* rank = n.find("rank");

@@ -6,6 +6,9 @@
 #include <charconv>
 #include <cmath>
 
+#include "cavern/base/Error.h"
+#include "cavern/base/Json.h"
+
 namespace cavern::config {
 
 double LengthUnit::toMetres(double v) const noexcept {
@@ -108,6 +111,17 @@ std::string quotedList(const std::vector<std::string_view>& names) {
     s += "\"";
   }
   return s;
+}
+
+void checkFields(const JsonValue& obj, const std::string& file, const std::string& path,
+                 const std::vector<std::string_view>& allowed, const std::string& what) {
+  for (const JsonMember& m : obj.members) {
+    if (std::find(allowed.begin(), allowed.end(), m.key) != allowed.end()) continue;
+    std::string problem = "unknown field " + jsonQuote(m.key) + ";";
+    if (auto near = nearestName(m.key, allowed)) problem += " did you mean \"" + *near + "\"?";
+    problem += " the fields of " + what + " are " + quotedList(allowed);
+    throw InputError(file, m.line, jsonPointer(path, m.key), problem);
+  }
 }
 
 }  // namespace cavern::config

@@ -8,6 +8,10 @@
 
 #include "cavern/math/Types.h"
 
+namespace cavern {
+struct JsonValue;
+}
+
 namespace cavern::config {
 
 // A length unit a config may declare. Lengths are converted to metres once, at load.
@@ -33,5 +37,10 @@ int editDistance(std::string_view a, std::string_view b);
 std::optional<std::string> nearestName(std::string_view s, const std::vector<std::string_view>& names);
 // "a, b, c" with each name quoted.
 std::string quotedList(const std::vector<std::string_view>& names);
+
+// Throws InputError(file, line, path/key, "unknown field ...; did you mean ...? the fields of
+// <what> are ...") for the first member of `obj` whose key is not in `allowed`.
+void checkFields(const JsonValue& obj, const std::string& file, const std::string& path,
+                 const std::vector<std::string_view>& allowed, const std::string& what);
 
 }  // namespace cavern::config

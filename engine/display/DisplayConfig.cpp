@@ -240,15 +240,7 @@ private:
 
   void checkFields(const JsonValue& obj, const std::string& path, const std::vector<std::string_view>& allowed,
                    const std::string& what) const {
-    for (const JsonMember& m : obj.members) {
-      bool known = false;
-      for (std::string_view a : allowed) known = known || m.key == a;
-      if (known) continue;
-      std::string problem = "unknown field " + jsonQuote(m.key) + ";";
-      if (auto near = config::nearestName(m.key, allowed)) problem += " did you mean \"" + *near + "\"?";
-      problem += " the fields of " + what + " are " + config::quotedList(allowed);
-      fail(m.line, jsonPointer(path, m.key), problem);
-    }
+    config::checkFields(obj, mFile, path, allowed, what);
   }
 
   void expectObject(const JsonValue& v, const std::string& path, const std::string& what) const {

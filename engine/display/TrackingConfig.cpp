@@ -112,13 +112,7 @@ private:
 
   void checkFields(const JsonValue& obj, const std::string& path, const std::vector<std::string_view>& allowed,
                    const std::string& what) const {
-    for (const JsonMember& m : obj.members) {
-      if (std::find(allowed.begin(), allowed.end(), m.key) != allowed.end()) continue;
-      std::string problem = "unknown field " + jsonQuote(m.key) + ";";
-      if (auto near = config::nearestName(m.key, allowed)) problem += " did you mean \"" + *near + "\"?";
-      problem += " the fields of " + what + " are " + config::quotedList(allowed);
-      fail(m.line, jsonPointer(path, m.key), problem);
-    }
+    config::checkFields(obj, mWhere.file, path, allowed, what);
   }
 
   double number(const JsonValue& v, const std::string& path, Range r, const std::string& what) const {
