@@ -25,6 +25,7 @@
 
 #include "GroundTruth.h"
 #include "PlotPng.h"
+#include "cavern/base/Percentile.h"
 #include "cavern/display/Projection.h"
 #include "cavern/math/Quaternion.h"
 #include "cavern/raster/VertexTransform.h"
@@ -231,12 +232,6 @@ void timeVariant(Variant var, const Sample& smp, Result& r, int reps) {
         1);
   });
   r.vertexNs = total / n;
-}
-
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  const size_t rank = std::clamp<size_t>(static_cast<size_t>(std::ceil(p / 100 * v.size())), 1, v.size());
-  return v[rank - 1];
 }
 
 }  // namespace

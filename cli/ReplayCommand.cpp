@@ -19,6 +19,7 @@
 #include "cavern/base/Error.h"
 #include "cavern/base/Format.h"
 #include "cavern/base/Json.h"
+#include "cavern/base/Percentile.h"
 #include "cavern/frame/FrameRenderer.h"
 #include "cavern/frame/FrameScheduler.h"
 #include "cavern/frame/FrameTimePlot.h"
@@ -82,15 +83,6 @@ HeadTrack loadTrack(const std::optional<std::string>& file, const DisplayConfig&
   const std::string_view text = embeddedDefaultTrack();
   if (text.empty()) throw Error("no default head track in this build; give one with --track FILE");
   return parseHeadTrack(std::string(text), "<embedded trackers/data/default_track.csv>");
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  // Nearest-rank percentile.
-  size_t rank = static_cast<size_t>(std::ceil(p / 100.0 * v.size()));
-  rank = std::clamp<size_t>(rank, 1, v.size());
-  return v[rank - 1];
 }
 
 std::string frameName(long k) {

@@ -11,19 +11,12 @@
 #include "cavern/base/Error.h"
 #include "cavern/base/Format.h"
 #include "cavern/base/Json.h"
+#include "cavern/base/Percentile.h"
 #include "cavern/frame/FrameTimePlot.h"
 #include "cavern/present/ImageWriter.h"
 
 namespace cavern {
 namespace {
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  size_t rank = static_cast<size_t>(std::ceil(p / 100.0 * v.size()));
-  rank = std::clamp<size_t>(rank, 1, v.size());
-  return v[rank - 1];
-}
 
 std::string stats4(const std::vector<double>& v) {
   const double maxV = v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
