@@ -254,10 +254,15 @@ HeadTrack HeadTrack::withUp(UpAxis roomUp) const {
   out.up = roomUp;
   if (roomUp == up) return out;
   const Quatd r = rotationBetweenUpAxes(up, roomUp);
-  for (TrackSample& s : out.samples) {
+  for (std::size_t i = 0; i < out.samples.size(); ++i) {
+    TrackSample& s = out.samples[i];
     s.pose.position = r * s.pose.position;
     const auto q = normalizedRotation(r * s.pose.orientation);
     s.pose.orientation = q ? *q : r * s.pose.orientation;
+    // Rounding can tip neighbours that were exactly 90 degrees apart in quaternion space (dot 0)
+    // onto opposite hemispheres: keep the signs continuous in the new frame too.
+    if (i > 0 && glm::dot(s.pose.orientation, out.samples[i - 1].pose.orientation) < 0.0)
+      s.pose.orientation = -s.pose.orientation;
   }
   if (!out.description.empty()) out.description += '\n';
   out.description += "re-expressed for a room with up " + upAxisName(roomUp) + " (rotated from up " + upAxisName(up) + ")";
