@@ -7,7 +7,8 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 limit=(-max_total_time="${1:-60}")
-if [[ "${1:-}" == "--runs" ]]; then limit=(-runs="$2" -seed=1); shift 2; else shift || true; fi
+fresh=0
+if [[ "${1:-}" == "--runs" ]]; then limit=(-runs="$2" -seed=1); fresh=1; shift 2; else shift || true; fi
 command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang (apt-get install clang)" >&2; exit 1; }
 dir="$here/build/fuzz"
 cmake -S "$here" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
@@ -19,6 +20,8 @@ fi
 targets=(); for n in "${names[@]}"; do targets+=("fuzz_$n"); done
 cmake --build "$dir" -j "$(nproc)" --target "${targets[@]}"
 for n in "${names[@]}"; do
+  # --runs starts from the shipped corpus alone each time (what was found before would change the run).
+  ((fresh)) && rm -rf "$dir/work/$n"
   mkdir -p "$dir/findings/$n" "$dir/work/$n"
   echo "==> fuzz_$n (${limit[*]})"
   "$dir/fuzz/fuzz_$n" "${limit[@]}" -artifact_prefix="$dir/findings/$n/" \
