@@ -536,29 +536,89 @@ void rasterizeInTile(const TriangleRecord& t, const DrawState& d, TileContext& t
   }
 }
 
+namespace {
+
+// Shades n (1..8) visible pixels of one deferred triangle, tile-local indices at `index` (LANES
+// readable), and writes their colour (and surface). Depth, id and the visibility buffer are
+// already final.
+void shadeVisible(const TriangleInTile& c, const uint16_t* index, int n, TileContext& tile) noexcept {
+  TileBuffers& buf = *tile.buffers;
+  typedef uint16_t vh8 __attribute__((vector_size(16)));
+  vh8 index16;
+  std::memcpy(&index16, index, sizeof index16);
+  const vi8 li = __builtin_convertvector(index16, vi8);
+  const vf8 fx = __builtin_convertvector(li & (TILE_SIZE - 1), vf8);
+  const vf8 fy = __builtin_convertvector(li >> std::countr_zero(unsigned(TILE_SIZE)), vf8);
+  const uint32_t active = (1u << n) - 1u;
+  Shaded sh;
+  shadeLanes(c, fx, fy, active, sh);
+  const vu8 packed = packSrgba8x8(sh.rgba);
+  if (n == simd::LANES && index[simd::LANES - 1] - index[0] == simd::LANES - 1) {
+    // Eight consecutive pixels (indices rise strictly): one contiguous store.
+    simd::storeu(buf.colour.data() + index[0], packed);
+  } else {
+    for (int j = 0; j < n; ++j) buf.colour[index[j]] = packed[j];
+  }
+  if (tile.surface)
+    for (int j = 0; j < n; ++j) {
+      const size_t i = index[j];
+      const int x = tile.rect.x0 + int(i % TILE_SIZE), y = tile.rect.y0 + int(i / TILE_SIZE);
+      SurfaceSample& out = tile.surface[size_t(y) * size_t(c.view->width) + size_t(x)];
+      out.eyePosition = Vec3f(sh.position[0][j], sh.position[1][j], sh.position[2][j]);
+      out.eyeNormal = Vec3f(sh.normal[0][j], sh.normal[1][j], sh.normal[2][j]);
+      out.uv = Vec2f(sh.uv[0][j], sh.uv[1][j]);
+    }
+}
+
+}  // namespace
+
 void resolveVisibility(TileContext& tile) noexcept {
   TileBuffers& buf = *tile.buffers;
   const size_t n = buf.visTriangles.size();
   if (n == 0) return;
   // Counting sort of the tile's visible pixels by triangle, then each triangle's pixels shaded
-  // eight at a time: every visible pixel exactly once, whatever the overdraw.
+  // eight at a time: every visible pixel exactly once, whatever the overdraw. The scans read
+  // eight pixels at a time (columns past the tile's width are never written: NO_VISIBLE); a run
+  // of eight pixels of one triangle (most of a large triangle's) is counted and listed at once.
   buf.visStart.assign(n + 1, 0);
   const int w = tile.rect.x1 - tile.rect.x0, h = tile.rect.y1 - tile.rect.y0;
+  const vu8 none = vu8{0, 0, 0, 0, 0, 0, 0, 0} + NO_VISIBLE;
+  uint32_t* start = buf.visStart.data() + 1;
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const uint32_t v = buf.vis[size_t(y) * TILE_SIZE + size_t(x)];
-      if (v != NO_VISIBLE) ++buf.visStart[v + 1];
+    for (int x = 0; x < w; x += simd::LANES) {
+      const vu8 v = simd::loadu(buf.vis.data() + size_t(y) * TILE_SIZE + size_t(x));
+      const uint32_t used = simd::bits((vi8)(v != none));
+      if (!used) continue;
+      if (used == 0xFFu && !simd::bits((vi8)(v != (vu8{0, 0, 0, 0, 0, 0, 0, 0} + v[0])))) {
+        start[v[0]] += simd::LANES;
+        continue;
+      }
+      for (uint32_t m = used; m; m &= m - 1) ++start[v[std::countr_zero(m)]];
     }
   for (size_t k = 0; k < n; ++k) buf.visStart[k + 1] += buf.visStart[k];
   buf.visFill.assign(buf.visStart.begin(), buf.visStart.end() - 1);
-  buf.visPixels.resize(buf.visStart[n]);
+  buf.visPixels.resize(buf.visStart[n] + simd::LANES);  // slack: shadeVisible reads eight
+  uint16_t* pixels = buf.visPixels.data();
+  uint32_t* fill = buf.visFill.data();
+  typedef uint16_t vh8 __attribute__((vector_size(16)));
+  const vh8 lane16 = {0, 1, 2, 3, 4, 5, 6, 7};
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
+    for (int x = 0; x < w; x += simd::LANES) {
       const size_t li = size_t(y) * TILE_SIZE + size_t(x);
-      const uint32_t v = buf.vis[li];
-      if (v != NO_VISIBLE) {
-        buf.visPixels[buf.visFill[v]++] = uint16_t(li);
-        buf.vis[li] = NO_VISIBLE;
+      uint32_t* at = buf.vis.data() + li;
+      const vu8 v = simd::loadu(at);
+      const uint32_t used = simd::bits((vi8)(v != none));
+      if (!used) continue;
+      simd::storeu(at, none);
+      if (used == 0xFFu && !simd::bits((vi8)(v != (vu8{0, 0, 0, 0, 0, 0, 0, 0} + v[0])))) {
+        const vh8 run = lane16 + uint16_t(li);
+        std::memcpy(pixels + fill[v[0]], &run, sizeof run);
+        fill[v[0]] += simd::LANES;
+        continue;
+      }
+      for (uint32_t m = used; m; m &= m - 1) {
+        const int j = std::countr_zero(m);
+        pixels[fill[v[j]]++] = uint16_t(li + size_t(j));
       }
     }
   for (size_t k = 0; k < n; ++k) {
@@ -567,13 +627,8 @@ void resolveVisibility(TileContext& tile) noexcept {
     const TriangleRecord& t = *buf.visTriangles[k];
     TriangleInTile c;
     prepareTriangleInTile<1>(t, *buf.visStates[k], tile, c);
-    FragmentQueue queue;
-    for (uint32_t i = first; i < last; ++i) {
-      queue.index[queue.count] = buf.visPixels[i];
-      queue.samples[queue.count] = 1;
-      if (++queue.count == simd::LANES) flush<1>(c, queue, tile, t.depthMin, t.depthMax, false);
-    }
-    if (queue.count) flush<1>(c, queue, tile, t.depthMin, t.depthMax, false);
+    for (uint32_t i = first; i < last; i += simd::LANES)
+      shadeVisible(c, pixels + i, last - i < uint32_t(simd::LANES) ? int(last - i) : simd::LANES, tile);
   }
   buf.visTriangles.clear();
   buf.visStates.clear();
