@@ -36,16 +36,18 @@ inline constexpr uint32_t OUT_CLIP_MASK =
 inline constexpr int CLIP_PLANE_COUNT = 5;
 
 // A vertex after the transform stage (float, as streamed). The screen fields are valid only
-// when the vertex is inside every clip plane (outcode & OUT_CLIP_MASK == 0): then w >= n > 0.
+// when the vertex is inside every clip plane (outcode & OUT_CLIP_MASK == 0): then w >= n > 0;
+// otherwise they hold no meaning. The fields culling reads come first (one cache line for a culled
+// triangle's vertex); the varyings are in set-up's order, so set-up reads them in place.
 struct TransformedVertex {
-  Vec4f clip{0.0f};         // clip frame of the view
-  Vec3f eyePosition{0.0f};  // eye frame, metres
-  Vec3f eyeNormal{0.0f};    // eye frame, not normalized (zero when the draw has no normals)
-  Vec2f uv{0.0f};
   uint32_t outcode = 0;     // OutcodeBit set
   int32_t sx = 0, sy = 0;   // snapped pixel position, 1/SUBPIXEL_ONE px (pixel (0,0) top-left)
   double px = 0, py = 0;    // unsnapped pixel position (interpolation planes use the true geometry)
   double invW = 0, depth = 0;  // 1 / w and z / w (reversed-Z depth), double
+  // VARYING_* layout: eye position (eye frame, metres), eye normal (eye frame, not normalized;
+  // zero when the draw has no normals), uv.
+  float varyings[VARYING_COUNT] = {};
+  Vec4f clip{0.0f};         // clip frame of the view
 };
 
 // A vertex inside the clipper and triangle set-up (double: intersections must be reproducible).

@@ -72,27 +72,8 @@ ClipVertex toClipVertex(const TransformedVertex& v) noexcept {
   c.y = v.clip.y;
   c.z = v.clip.z;
   c.w = v.clip.w;
-  c.varyings[VARYING_EYE_POSITION + 0] = v.eyePosition.x;
-  c.varyings[VARYING_EYE_POSITION + 1] = v.eyePosition.y;
-  c.varyings[VARYING_EYE_POSITION + 2] = v.eyePosition.z;
-  c.varyings[VARYING_EYE_NORMAL + 0] = v.eyeNormal.x;
-  c.varyings[VARYING_EYE_NORMAL + 1] = v.eyeNormal.y;
-  c.varyings[VARYING_EYE_NORMAL + 2] = v.eyeNormal.z;
-  c.varyings[VARYING_UV + 0] = v.uv.x;
-  c.varyings[VARYING_UV + 1] = v.uv.y;
+  for (int m = 0; m < VARYING_COUNT; ++m) c.varyings[m] = v.varyings[m];
   return c;
-}
-
-// Varyings of an unclipped vertex, as set-up reads them.
-void packVaryings(const TransformedVertex& v, float* out) noexcept {
-  out[VARYING_EYE_POSITION + 0] = v.eyePosition.x;
-  out[VARYING_EYE_POSITION + 1] = v.eyePosition.y;
-  out[VARYING_EYE_POSITION + 2] = v.eyePosition.z;
-  out[VARYING_EYE_NORMAL + 0] = v.eyeNormal.x;
-  out[VARYING_EYE_NORMAL + 1] = v.eyeNormal.y;
-  out[VARYING_EYE_NORMAL + 2] = v.eyeNormal.z;
-  out[VARYING_UV + 0] = v.uv.x;
-  out[VARYING_UV + 1] = v.uv.y;
 }
 
 // Phases of one view's work; each phase is a list of independent jobs.
@@ -351,14 +332,19 @@ public:
         ++mStats.trianglesBackfacing;
         return;
       }
-      float va[3][VARYING_COUNT];
       const TransformedVertex* in[3] = {&a, &b, &c};
       SetupVertex sv[3];
-      for (int i = 0; i < 3; ++i) {
-        packVaryings(*in[i], va[i]);
-        sv[i] = SetupVertex{in[i]->sx, in[i]->sy, in[i]->px, in[i]->py, in[i]->invW, in[i]->depth, va[i]};
+      for (int i = 0; i < 3; ++i)
+        sv[i] = SetupVertex{in[i]->sx, in[i]->sy, in[i]->px, in[i]->py, in[i]->invW, in[i]->depth, in[i]->varyings};
+      float va[3][VARYING_COUNT];
+      if (mState.flatNormals) {
+        // The varyings read in place, but for the face normal.
+        for (int i = 0; i < 3; ++i) {
+          for (int m = 0; m < VARYING_COUNT; ++m) va[i][m] = in[i]->varyings[m];
+          sv[i].varyings = va[i];
+        }
+        flatNormal(a, b, c, va);
       }
-      if (mState.flatNormals) flatNormal(a, b, c, va);
       // Facing from the snapped area, like the coverage itself.
       TriangleRecord& t = next();
       int screenSign = 0;
@@ -442,7 +428,10 @@ private:
   }
 
   Vec3f faceNormal(const TransformedVertex& a, const TransformedVertex& b, const TransformedVertex& c) const noexcept {
-    Vec3d n = glm::cross(Vec3d(b.eyePosition) - Vec3d(a.eyePosition), Vec3d(c.eyePosition) - Vec3d(a.eyePosition));
+    const auto position = [](const TransformedVertex& v) {
+      return Vec3d(v.varyings[VARYING_EYE_POSITION], v.varyings[VARYING_EYE_POSITION + 1], v.varyings[VARYING_EYE_POSITION + 2]);
+    };
+    Vec3d n = glm::cross(position(b) - position(a), position(c) - position(a));
     if (mDraw.mirrored) n = -n;
     return Vec3f(n);
   }
