@@ -32,7 +32,8 @@ enable_testing()
 #   cavern_nav      : math                       navigation transform (room <-> scene), fly/walk/orbit
 #   cavern_cluster  : display, math, MPI         wall assignment, frame-state broadcast, swap barrier
 #   cavern_trackers : base, math, hidapi, libusb pose sources (replay, devices); never raster or scene
-#   cavern_app      : frame, present, nav, trackers  the application runtime (Application, runApplication)
+#   cavern_app      : frame, present, nav, trackers, cluster  the application runtime (Application,
+#                     runApplication; on a cluster: rank 0's inputs replayed on every rank)
 #   cavern (CLI), demos: everything; with cavern_app, the only places trackers meet the engine.
 add_subdirectory(engine)
 add_subdirectory(trackers)

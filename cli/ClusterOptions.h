@@ -1,4 +1,4 @@
-// `--cluster` for cavern replay: this rank's walls, rank 0's pose to all, the swap barrier, stats gathered on rank 0.
+// `--cluster` for cavern run and cavern replay: the options, this rank's walls, and replay's per-frame pose broadcast.
 #pragma once
 
 #include <memory>
@@ -7,57 +7,46 @@
 #include <vector>
 
 #include "Args.h"
-#include "cavern/cluster/ClusterSync.h"
-#include "cavern/cluster/WallAssignment.h"
+#include "cavern/cluster/ClusterNode.h"
 #include "cavern/display/DisplayConfig.h"
-#include "cavern/display/ViewSpec.h"
 #include "cavern/nav/NavigationTransform.h"
 
 namespace cavern::cli {
 
 inline constexpr const char* CLUSTER_OPTIONS_HELP =
-    "  --cluster        spread the walls over the ranks of `mpirun -np N cavern replay --cluster ...`\n"
+    "  --cluster        spread the walls over the ranks of `mpirun -np N cavern run|replay --cluster ...`\n"
     "                   (the config's \"cluster\" section, else an even spread by pixels): rank 0 reads\n"
-    "                   the track and broadcasts each frame's pose; every rank renders and writes only\n"
-    "                   its walls; a swap barrier precedes every write; rank 0 writes frames.csv and\n"
-    "                   summary.json with every rank's render, barrier wait and views\n"
+    "                   the tracker or track, input and navigation and decides each frame's display\n"
+    "                   time, pose and quality level; every rank renders and presents (or writes)\n"
+    "                   only its walls; a swap barrier precedes every present; rank 0 writes\n"
+    "                   frames.csv and summary.json with every rank's render, barrier wait, views\n"
+    "                   and level\n"
     "  --cluster-assign SPEC   override: RANK:WALL[,WALL...][;...], e.g. \"0:front,left;1:right,floor\"\n"
     "  --barrier-timeout S     seconds a rank may be late before the job is aborted, naming it\n"
     "                          (default: the config's barrier_timeout_s, 10)\n"
     "  --cluster-stall R:K     test: rank R stalls before the barrier of frame K (a hung node)\n"
     "  --cluster-perturb-rank R  test: rank R moves the head by one ulp of a metre (2^-52 m; the\n"
     "                          determinism control: its view manifests must differ)\n"
-    "  --view-manifests write frame_NNNNN_<wall>_<eye>.view beside each image: the eye position and\n"
-    "                   clip-from-room matrix in hexadecimal floating point (bit-exact comparisons)\n";
+    "  --view-manifests write a .view file beside each image (replay: frame_NNNNN_<wall>_<eye>.view;\n"
+    "                   run --headless --save-frames: frames/<wall>_<eye>_NNNNNN.view): the eye position\n"
+    "                   and clip-from-room matrix in hexadecimal floating point (bit-exact comparisons)\n";
 
-// The option names replay accepts for the cluster (values, then flags).
+// The option names run and replay accept for the cluster (values, then flags).
 inline const std::vector<std::string> CLUSTER_VALUE_OPTIONS = {"cluster-assign", "barrier-timeout", "cluster-stall",
                                                                "cluster-perturb-rank"};
 inline const std::vector<std::string> CLUSTER_FLAG_OPTIONS = {"cluster", "view-manifests"};
 
-// This process's part of a cluster replay (absent without --cluster).
-struct ClusterRun {
-  std::unique_ptr<MpiSession> mpi;
-  std::unique_ptr<ClusterSync> sync;
-  WallAssignment assignment;
-  DisplayConfig ownWalls;      // the display with this rank's walls only (in file order)
-  int stallFrame = -1;         // this rank stalls before the barrier of this frame (test)
-  bool perturb = false;        // this rank perturbs the head by one ulp (test)
-};
-
-// Starts MPI, assigns the walls and checks the options. Every rank returns the same verdict: on
-// a problem (a wall without a rank, a bad option) rank 0 prints it and all throw Error.
-std::optional<ClusterRun> startCluster(const Args& args, const DisplayConfig& display);
+// Without --cluster: null (and the cluster-only options are refused). With it: starts MPI,
+// assigns the walls and checks the options; every rank returns the same verdict (on a problem
+// rank 0 prints it and all throw Error). `tool` names the command in messages ("cavern replay").
+std::shared_ptr<ClusterNode> startCluster(const Args& args, const DisplayConfig& display, const std::string& tool);
 
 // What rank 0 decided for frame k (head pose, navigation), on every rank (rank 0 passes its own).
 struct ClusterDecision {
   Pose head;
   NavigationTransform navigation;
 };
-ClusterDecision broadcastFrame(ClusterRun& c, int64_t frame, double displayTime, const Pose& rank0Head,
+ClusterDecision broadcastFrame(ClusterNode& c, int64_t frame, double displayTime, const Pose& rank0Head,
                                const NavigationTransform& rank0Navigation, double& syncMs);
-
-// Hexadecimal floats of a view's eye and clip-from-room matrix: equal text means equal bits.
-std::string viewManifest(const ViewSpec& view);
 
 }  // namespace cavern::cli

@@ -20,6 +20,8 @@
 #include "cavern/base/Format.h"
 #include "cavern/base/Json.h"
 #include "cavern/base/Percentile.h"
+#include "cavern/cluster/ClusterStatsLog.h"
+#include "cavern/cluster/ViewManifest.h"
 #include "cavern/frame/FrameRenderer.h"
 #include "cavern/frame/FrameScheduler.h"
 #include "cavern/frame/FrameTimePlot.h"
@@ -67,7 +69,8 @@ const char* HELP_TAIL =
     "  --samples N      anti-aliasing samples per pixel: 1 (default), 4 or 16\n"
     "  --degrade        lower the quality of frames that would miss 1/rate (AA samples, then\n"
     "                   resolution scale 0.75, 0.5; back up with headroom), as `cavern run` does:\n"
-    "                   images then depend on this machine's speed\n"
+    "                   images then depend on this machine's speed (in a cluster: rank 0 decides,\n"
+    "                   from its frame time including the swap barrier's wait, and every rank follows)\n"
     "  --quiet          no progress line\n";
 
 HeadTrack loadTrack(const std::optional<std::string>& file, const DisplayConfig& display) {
@@ -118,8 +121,8 @@ int replayCommand(const std::vector<std::string>& argv) {
   if (auto f = args.value("navigation")) navigationTrack = readNavigationTrack(*f);
   std::vector<Mat4d> sceneFromModel;
   for (const Instance& in : scene.instances) sceneFromModel.push_back(in.roomFromModel);
-  std::optional<ClusterRun> cluster = startCluster(args, display);
-  const bool writer = !cluster || cluster->mpi->root();  // rank 0 writes the run's files
+  std::shared_ptr<ClusterNode> cluster = startCluster(args, display, "cavern replay");
+  const bool writer = !cluster || cluster->root();  // rank 0 writes the run's files
   // In a cluster this process renders (and writes the images of) its own walls only.
   const DisplayConfig& ownDisplay = cluster ? cluster->ownWalls : display;
   HeadTrack track = loadTrack(args.value("track"), display);
@@ -184,11 +187,25 @@ int replayCommand(const std::vector<std::string>& argv) {
   // Frame k's head (and navigation) are decided before the frame runs: from the track at
   // t = k / rate, or in a cluster from rank 0's broadcast.
   HeadSample frameHead;
-  double syncMs = 0.0;
-  FrameScheduler scheduler(renderer, [&](double) { return frameHead; }, nullptr, so, &frameClock);
+  double syncMs = 0.0, barrierMs = 0.0;
+  FrameScheduler::PresentFn beforePresent;
+  if (cluster) {
+    // The swap barrier is the scheduler's present, so rank 0's frame time (and with --degrade its
+    // quality decisions, which every rank follows) includes waiting for the slowest rank.
+    beforePresent = [&](const Frame&, uint64_t n) { barrierMs = cluster->swapBarrier(static_cast<int64_t>(n)); };
+    if (so.degradation.enabled)
+      so.agree = [&](FrameAgreement& a) {
+        ClusterFrameState s;
+        s.frame = static_cast<int64_t>(a.index);
+        s.level = a.level;
+        syncMs += cluster->sync->broadcast(s);
+        a.level = s.level;
+      };
+  }
+  FrameScheduler scheduler(renderer, [&](double) { return frameHead; }, beforePresent, so, &frameClock);
   NavigationTransform appliedNavigation;
   appliedNavigation.up = upVector(display.up);
-  std::vector<std::vector<RankFrameStats>> rankStats;  // rank 0: per frame, per rank
+  ClusterStatsLog rankStats;  // rank 0: per frame, per rank
   const double budgetMs = 1000.0 / rate;
   std::vector<double> frameMs;
   frameMs.reserve(frames);
@@ -204,8 +221,7 @@ int replayCommand(const std::vector<std::string>& argv) {
   csv << "frame,t_s";
   const std::vector<Eye> eyes = display.viewer.eyes.eyes();
   if (cluster) {
-    for (int r = 0; r < cluster->mpi->size(); ++r)
-      csv << ",rank" << r << "_render_ms,rank" << r << "_barrier_ms,rank" << r << "_views";
+    ClusterStatsLog::csvHeader(csv, cluster->size());
   } else {
     for (const WallConfig& w : display.walls)
       for (Eye e : eyes) csv << "," << w.output << "_" << eyeName(e) << "_ms";
@@ -242,15 +258,6 @@ int replayCommand(const std::vector<std::string>& argv) {
     const FrameRecord& rec = scheduler.runFrame();
     const Frame& frame = scheduler.presentedFrame();
     const double t = rec.displayTime;
-    double barrierMs = 0.0;
-    if (cluster) {
-      if (k == cluster->stallFrame) {
-        std::fprintf(stderr, "cavern replay: %s stalls before the swap barrier of frame %ld (--cluster-stall)\n",
-                     cluster->mpi->describeRank(cluster->mpi->rank()).c_str(), k);
-        for (;;) pause();  // a hung node: only the job's abort ends it
-      }
-      barrierMs = cluster->sync->swapBarrier(k);  // every wall shows frame k together
-    }
     const auto presentStart = std::chrono::steady_clock::now();
     if (!noImages && (allImages || k % every == 0)) {
       for (const WallEyeView& v : frame.views) {
@@ -272,16 +279,16 @@ int replayCommand(const std::vector<std::string>& argv) {
       st.syncMs = syncMs;
       st.viewsRendered = rec.viewsRasterized;
       st.viewsSkipped = rec.viewsCleared + rec.viewsCopied;
-      std::vector<RankFrameStats> all = cluster->sync->gather(st);
-      if (writer) rankStats.push_back(std::move(all));
+      st.level = rec.level;
+      rankStats.gather(*cluster, st);
+      barrierMs = 0.0;
     }
     frameMs.push_back(rec.totalMs);
     const bool over = rec.missed;
     if (over) late.push_back(k);
     csv << k << "," << jsonNumber(t);
     if (cluster && writer) {
-      for (const RankFrameStats& r : rankStats.back())
-        csv << "," << formatFixed(r.renderMs, 4) << "," << formatFixed(r.barrierWaitMs, 4) << "," << r.viewsRendered;
+      rankStats.csvCells(csv, rankStats.frames() - 1);
     } else {
       for (double ms : rec.viewMs) csv << "," << formatFixed(ms, 4);
     }
@@ -324,30 +331,8 @@ int replayCommand(const std::vector<std::string>& argv) {
      << ",\n  \"display\": " << jsonQuote(display.file) << ",\n  \"track\": " << jsonQuote(source.track().file)
      << ",\n  \"scene\": " << jsonQuote(scene.source);
   if (cluster) {
-    // Per rank: host, walls, and what it did (render, barrier wait, views rasterized): a slow
-    // node shows as a high render time and the others' barrier waits.
-    js << ",\n  \"cluster\": {\"ranks\": " << cluster->mpi->size() << ", \"per_rank\": [";
-    for (int r = 0; r < cluster->mpi->size(); ++r) {
-      std::vector<double> render, barrier, sync;
-      long views = 0, skipped = 0;
-      for (const auto& f : rankStats) {
-        render.push_back(f[r].renderMs);
-        barrier.push_back(f[r].barrierWaitMs);
-        sync.push_back(f[r].syncMs);
-        views += f[r].viewsRendered;
-        skipped += f[r].viewsSkipped;
-      }
-      js << (r ? ", " : "") << "\n    {\"rank\": " << r << ", \"host\": " << jsonQuote(cluster->mpi->host(r)) << ", \"walls\": [";
-      for (size_t i = 0; i < cluster->assignment.wallsOfRank[r].size(); ++i)
-        js << (i ? ", " : "") << jsonQuote(display.walls[cluster->assignment.wallsOfRank[r][i]].name);
-      js << "], \"views_rasterized\": " << views << ", \"views_skipped\": " << skipped
-         << ", \"render_ms_p50\": " << jsonNumber(percentile(render, 50))
-         << ", \"render_ms_p99\": " << jsonNumber(percentile(render, 99))
-         << ", \"barrier_wait_ms_p50\": " << jsonNumber(percentile(barrier, 50))
-         << ", \"barrier_wait_ms_p99\": " << jsonNumber(percentile(barrier, 99))
-         << ", \"sync_ms_p50\": " << jsonNumber(percentile(sync, 50)) << "}";
-    }
-    js << "]}";
+    js << ",\n  ";
+    rankStats.writeJson(js, *cluster, display);
   }
   js << "\n}\n";
   js.close();

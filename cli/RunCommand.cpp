@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "Args.h"
+#include "ClusterOptions.h"
 #include "Resources.h"
 #include "SceneArgs.h"
 #include "cavern/app/AppRuntime.h"
@@ -25,7 +26,7 @@ const char* HELP_HEAD =
     "usage: cavern run [--display FILE] [--scene FILE] [--tracker SPEC] [--frames N | --seconds S]\n"
     "                  [--out DIR] [--headless] [--rate HZ] [--threads N] [--samples 1|4|16]\n"
     "                  [--no-degrade] [--overlay] [--save-frames] [--wand SPEC|gaze] [--keys SCRIPT]\n"
-    "                  [--navigation FILE]\n"
+    "                  [--navigation FILE] [--frame-clock] [--cluster ...]\n"
     "\n"
     "Runs the frame loop live: one frame per vsync of the display's rate (rate_hz, 90), the head\n"
     "pose sampled as late as the frame's predicted cost allows and predicted to the frame's display\n"
@@ -70,6 +71,7 @@ const char* HELP_TAIL =
     "  --navigator HID  a 3Dconnexion SpaceMouse for 6-DoF navigation (HID selector: 046d:c626,\n"
     "                   path:/dev/hidraw3, serial:S; see cavern trackers list): push to travel,\n"
     "                   twist to turn\n"
+    "  --frame-clock    frame k at t = k / rate, nothing waits (deterministic headless runs, tests)\n"
     "  --quiet          no progress line\n";
 
 // `cavern run` is the application runtime with no application of its own.
@@ -78,13 +80,17 @@ class NoApplication final : public Application {};
 }  // namespace
 
 int runCommand(const std::vector<std::string>& argv) {
-  const Args args = parseWithSceneOptions(
-      argv, {"display", "tracker", "frames", "seconds", "out", "rate", "threads", "samples", "wand", "keys", "navigation", "navigator"},
-      {"help", "headless", "no-degrade", "overlay", "save-frames", "quiet"}, "run");
+  std::vector<std::string> values = {"display", "tracker", "frames", "seconds", "out", "rate", "threads",
+                                     "samples", "wand", "keys", "navigation", "navigator"};
+  std::vector<std::string> flags = {"help", "headless", "no-degrade", "overlay", "save-frames", "quiet", "frame-clock"};
+  values.insert(values.end(), CLUSTER_VALUE_OPTIONS.begin(), CLUSTER_VALUE_OPTIONS.end());
+  flags.insert(flags.end(), CLUSTER_FLAG_OPTIONS.begin(), CLUSTER_FLAG_OPTIONS.end());
+  const Args args = parseWithSceneOptions(argv, values, flags, "run");
   if (args.flag("help")) {
     std::fputs(HELP_HEAD, stdout);
     std::fputs(SCENE_OPTIONS_HELP, stdout);
     std::fputs(HELP_TAIL, stdout);
+    std::fputs(CLUSTER_OPTIONS_HELP, stdout);
     std::printf("\ntracker SPEC syntax:\n%s", trackerSpecHelp().c_str());
     return 0;
   }
@@ -129,7 +135,13 @@ int runCommand(const std::vector<std::string>& argv) {
   o.overlay = args.flag("overlay");
   o.degrade = !args.flag("no-degrade");
   o.quiet = args.flag("quiet");
-  if (trackerSpec) {
+  o.frameClock = args.flag("frame-clock");
+  o.viewManifests = args.flag("view-manifests");
+  if (o.viewManifests && !(o.headless && o.saveFrames))
+    throw Error("cavern run: --view-manifests needs --headless and --save-frames");
+  // On a cluster, rank 0 alone opens the tracker (and the wand and navigator, in runApplication).
+  o.cluster = startCluster(args, o.display, "cavern run");
+  if (trackerSpec && (!o.cluster || o.cluster->root())) {
     // The display's tracking calibration, filters and prediction ("tracking", viewer poses).
     TrackerOpenOptions to;
     to.live = liveSourceOptionsFrom(o.display.tracking, o.display.viewer.tracking, o.display.file, &o.display.notes);

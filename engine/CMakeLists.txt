@@ -51,4 +51,4 @@ target_link_libraries(cavern_present PUBLIC cavern_frame cavern_raster PRIVATE P
 # cavern_app: the application runtime (frame loop, presenters, navigation, wand, scene edits);
 # with the CLI and the demos, the only place trackers meet the engine.
 cavern_module(cavern_app ${CMAKE_CURRENT_SOURCE_DIR}/app)
-target_link_libraries(cavern_app PUBLIC cavern_frame cavern_present cavern_nav cavern_trackers)
+target_link_libraries(cavern_app PUBLIC cavern_frame cavern_present cavern_nav cavern_trackers cavern_cluster)

@@ -12,10 +12,12 @@
 #include <sstream>
 #include <thread>
 
+#include "cavern/app/AppCluster.h"
 #include "cavern/app/RunReport.h"
 #include "cavern/base/Error.h"
 #include "cavern/base/Format.h"
 #include "cavern/base/Json.h"
+#include "cavern/cluster/ViewManifest.h"
 #include "cavern/frame/FrameRenderer.h"
 #include "cavern/frame/FrameScheduler.h"
 #include "cavern/frame/SimulatedHead.h"
@@ -163,6 +165,16 @@ std::string navigationRow(uint64_t k, const NavigationTransform& t) {
 
 int runApplication(Application& app, AppOptions o) {
   DisplayConfig& display = o.display;
+  // On a cluster this rank renders and presents its own walls; rank 0 owns the devices.
+  std::unique_ptr<AppCluster> cluster;
+  if (o.cluster) cluster = std::make_unique<AppCluster>(*o.cluster);
+  const bool root = !cluster || o.cluster->root();
+  const DisplayConfig& own = cluster ? o.cluster->ownWalls : display;
+  if (!root) {
+    o.head.reset();  // rank 0's pose arrives with every frame
+    o.wand.reset();
+    o.navigator.clear();
+  }
   Scene& scene = o.scene;
   const double rate = o.rateHz > 0 ? o.rateHz : display.viewer.rateHz;
   std::error_code ec;
@@ -235,10 +247,10 @@ int runApplication(Application& app, AppOptions o) {
       fs::create_directories(po.directory, ec);
       if (ec) throw Error("cannot create " + po.directory.string() + ": " + ec.message());
     }
-    presenter = std::make_unique<ImagePresenter>(display, po);
+    presenter = std::make_unique<ImagePresenter>(own, po);
     if (o.frames < 0) o.frames = std::max(1L, std::lround(rate));
   } else {
-    presenter = makeWindowPresenter(display);
+    presenter = makeWindowPresenter(own);
   }
 
   FrameRendererOptions ro;
@@ -246,16 +258,18 @@ int runApplication(Application& app, AppOptions o) {
   ro.samples = o.samples;
   ro.depth = false;
   ro.ids = false;
-  FrameRenderer renderer(display, scene, ro);
+  FrameRenderer renderer(own, scene, ro);
   ScenePicker picker(scene);
 
   FrameSchedulerOptions so;
   so.rateHz = rate;
-  so.mode = o.frameClock ? FrameClockMode::FrameClock : FrameClockMode::Realtime;
+  // Ranks other than 0 are paced by rank 0's broadcasts, not by their own clocks.
+  so.mode = o.frameClock || !root ? FrameClockMode::FrameClock : FrameClockMode::Realtime;
   so.fallbackPose = display.viewer.defaultHead;
   so.overlay = o.overlay;
   so.degradation.enabled = o.degrade && !o.frameClock;
   if (!o.head) so.staleAfterS = 0.0;  // the simulated head is never stale
+  if (cluster) so.agree = [&](FrameAgreement& a) { cluster->agree(a); };
   SteadyFrameClock clock;
   double trackStart = -1.0, lastPoll = clock.now();
   FrameScheduler::HeadAt headAt;
@@ -275,11 +289,11 @@ int runApplication(Application& app, AppOptions o) {
     };
   }
   // HMD-style walls with a lens: each eye's image is pre-warped for its lens before it is shown.
-  std::vector<std::optional<LensWarp>> lenses(display.walls.size());
+  std::vector<std::optional<LensWarp>> lenses(own.walls.size());
   bool anyLens = false;
-  for (std::size_t w = 0; w < display.walls.size(); ++w)
-    if (display.walls[w].lens && display.walls[w].lens->given) {
-      lenses[w] = LensWarp::forWall(display.walls[w]);
+  for (std::size_t w = 0; w < own.walls.size(); ++w)
+    if (own.walls[w].lens && own.walls[w].lens->given) {
+      lenses[w] = LensWarp::forWall(own.walls[w]);
       anyLens = true;
     }
   Frame warped;
@@ -288,15 +302,25 @@ int runApplication(Application& app, AppOptions o) {
   StereoPacking packing = StereoPacking::Mono;  // P cycles from here
   bool swapEyes = false;
   Presenter* shown = presenter.get();
+  const bool manifests = o.viewManifests && headless && o.saveFrames;
+  auto writeManifests = [&](const Frame& f, uint64_t n) {
+    char digits[32];
+    std::snprintf(digits, sizeof digits, "%06llu", static_cast<unsigned long long>(n));
+    for (const WallEyeView& v : f.views)
+      std::ofstream(o.out / "frames" / (own.walls[v.wall].output + "_" + std::string(eyeName(v.eye)) + "_" + digits + ".view"))
+          << viewManifest(v.view);
+  };
   FrameScheduler scheduler(
       renderer, headAt,
       [&, shown](const Frame& f, uint64_t n) {
+        if (cluster) cluster->swapBarrier(n);  // every wall shows frame n together
+        if (manifests) writeManifests(f, n);
         if (!anyLens && !alignMode) {
           shown->present(f, n);
           return;
         }
         if (alignMode)  // F2: the alignment patterns (cavern align) for the frame's head, instead of the scene
-          drawAlignmentFrame(display, display.viewer.eyes, f.roomFromHead, AlignmentOptions{}, warped);
+          drawAlignmentFrame(own, own.viewer.eyes, f.roomFromHead, AlignmentOptions{}, warped);
         else
           warped = f;
         for (WallEyeView& v : warped.views)
@@ -308,66 +332,110 @@ int runApplication(Application& app, AppOptions o) {
       },
       so, &clock);
 
-  std::ofstream navCsv(o.out / "navigation.csv");
-  navCsv << "# cavern navigation track: roomFromScene per frame (translation metres, yaw radians about up, scale)\n"
-            "frame,tx,ty,tz,yaw,scale\n";
+  std::ofstream navCsv;
+  if (root) {
+    navCsv.open(o.out / "navigation.csv");
+    navCsv << "# cavern navigation track: roomFromScene per frame (translation metres, yaw radians about up, scale)\n"
+              "frame,tx,ty,tz,yaw,scale\n";
+  }
   const std::string source =
       o.head ? o.head->describe() : std::string("simulated head (keyboard and mouse)");
-  std::fprintf(stderr, "%s: %s (%zu walls), scene %s (%u triangles), %s; %g Hz, %s -> %s\n", o.title.c_str(),
+  if (root)
+    std::fprintf(stderr, "%s: %s (%zu walls), scene %s (%u triangles), %s; %g Hz, %s -> %s\n", o.title.c_str(),
                display.name.c_str(), display.walls.size(), scene.source.c_str(), scene.primitiveCount(), source.c_str(),
                rate, presenter->describe().c_str(), o.out.string().c_str());
-  const bool progress = !o.quiet && isatty(STDERR_FILENO);
+  const bool progress = root && !o.quiet && isatty(STDERR_FILENO);
   const double wall0 = clock.now();
   PresentInput input;
   Pose lastHead = display.viewer.defaultHead;
   double lastDisplay = -1.0, firstDisplay = 0.0;
   uint32_t lastButtons = 0;
-  for (uint64_t k = 0; o.frames < 0 || k < static_cast<uint64_t>(o.frames); ++k) {
+  // Keys that change how frames are shown (O, P, F3, F2): after the frame whose input they came
+  // with, so they take effect from the next one (on a cluster, rank 0 passes them on with it).
+  auto handleKeys = [&](const PresentInput& in) {
+    if (pressed(in, Key::O)) scheduler.setOverlay(!scheduler.overlay());
+    if (pressed(in, Key::P)) {  // the next stereo packing on every output (P cycles through them all)
+      packing = static_cast<StereoPacking>((static_cast<int>(packing) + 1) % static_cast<int>(StereoPacking::Count));
+      const std::string what = presenter->setPacking(packing);
+      if (root)
+        std::fprintf(stderr, "packing: %s%s%s\n", std::string(packingName(packing)).c_str(), what.empty() ? "" : ": ",
+                     what.c_str());
+      scheduler.sceneChanged();
+    }
+    if (pressed(in, Key::F3)) {  // swap the eyes on every output
+      swapEyes = !swapEyes;
+      presenter->setSwapEyes(swapEyes);
+      scheduler.sceneChanged();
+    }
+    if (pressed(in, Key::F2)) {
+      alignMode = !alignMode;
+      scheduler.sceneChanged();  // the next frame is presented anew
+    }
+  };
+  bool stop = false;
+  std::vector<Key> handledKeys;  // the keys handleKeys saw after the previous frame (rank 0's, on a cluster)
+  for (uint64_t k = 0;; ++k) {
+    bool go = !stop && (o.frames < 0 || k < static_cast<uint64_t>(o.frames));
     const double dt = (lastDisplay < 0) ? 0.0 : 1.0 / rate;
-    if (o.script) input = o.script(k);
     // Wand: the tracked body, or on a desktop the head's gaze (G is its button).
     WandState wand;
     float axes[6] = {0, 0, 0, 0, 0, 0};
     int axisCount = 0;
-    if (wandLive) {
-      const PoseSample s = wandLive->sample(hostSeconds());
-      wand.present = s.valid;
-      wand.roomFromWand = s.pose;
-      wand.buttons = wandSink->buttons(axes, axisCount);
-    } else if (o.desktopWand) {
-      wand.present = true;
-      wand.roomFromWand = Pose{lastHead.transformPoint(Vec3d(0.08, -0.12, -0.05)), lastHead.orientation};
-      wand.buttons = held(input, Key::G) ? 1u : 0u;
-    }
-    wand.pressed = wand.buttons & ~lastButtons;
-    lastButtons = wand.buttons;
-    // Navigation (or its replay), then the wand's pick against the scene as rendered last.
-    if (o.navigationTrack) {
-      if (auto t = o.navigationTrack(k)) {
-        t->up = startNav.up;
-        navigator.setTransform(*t);
+    NavigationTransform shared = navigator.transform();
+    if (go && root) {
+      if (o.script) input = o.script(k);
+      if (wandLive) {
+        const PoseSample s = wandLive->sample(hostSeconds());
+        wand.present = s.valid;
+        wand.roomFromWand = s.pose;
+        wand.buttons = wandSink->buttons(axes, axisCount);
+      } else if (o.desktopWand) {
+        wand.present = true;
+        wand.roomFromWand = Pose{lastHead.transformPoint(Vec3d(0.08, -0.12, -0.05)), lastHead.orientation};
+        wand.buttons = held(input, Key::G) ? 1u : 0u;
       }
-    } else {
-      if (pressed(input, Key::Tab))
-        navigator.setMode(navigator.mode() == NavigationMode::Fly    ? NavigationMode::Walk
-                          : navigator.mode() == NavigationMode::Walk ? NavigationMode::Orbit
-                                                                     : NavigationMode::Fly);
-      NavigationInput navInput = navigationInput(input, wand, axes, axisCount);
-      if (sixDofSession) {
-        float a6[6];
-        sixDof.axes(a6);
-        addSixDof(a6, navInput);
+      wand.pressed = wand.buttons & ~lastButtons;
+      lastButtons = wand.buttons;
+      // Navigation (or its replay) against the scene as rendered last.
+      if (o.navigationTrack) {
+        if (auto t = o.navigationTrack(k)) {
+          t->up = startNav.up;
+          navigator.setTransform(*t);
+        }
+      } else {
+        if (pressed(input, Key::Tab))
+          navigator.setMode(navigator.mode() == NavigationMode::Fly    ? NavigationMode::Walk
+                            : navigator.mode() == NavigationMode::Walk ? NavigationMode::Orbit
+                                                                       : NavigationMode::Fly);
+        NavigationInput navInput = navigationInput(input, wand, axes, axisCount);
+        if (sixDofSession) {
+          float a6[6];
+          sixDof.axes(a6);
+          addSixDof(a6, navInput);
+        }
+        navigator.update(dt, navInput, lastHead,
+                         [&](const Vec3d& from, const Vec3d& dir) -> std::optional<double> {
+                           // Ground below, in scene units: the picker works in the room frame.
+                           const NavigationTransform& t = navigator.transform();
+                           const auto h = picker.pick(t.roomFromScenePoint(from), t.roomFromSceneVector(dir));
+                           if (!h || edits.handleAt(h->instance) == rayHandle) return std::nullopt;
+                           return h->distance;  // |room dir| = scale: t is in scene units already
+                         });
       }
-      navigator.update(dt, navInput, lastHead,
-                       [&](const Vec3d& from, const Vec3d& dir) -> std::optional<double> {
-                         // Ground below, in scene units: the picker works in the room frame.
-                         const NavigationTransform& t = navigator.transform();
-                         const auto h = picker.pick(t.roomFromScenePoint(from), t.roomFromSceneVector(dir));
-                         if (!h || edits.handleAt(h->instance) == rayHandle) return std::nullopt;
-                         return h->distance;  // |room dir| = scale: t is in scene units already
-                       });
+      shared = navigator.transform();
     }
+    if (cluster) {  // rank 0's decision to go on, its input, wand and navigation, to every rank
+      go = cluster->shareInputs(k, go, input, wand, shared, handledKeys);
+      if (!root) {
+        PresentInput keys;  // rank 0 handled these after the previous frame: so do we, before this one
+        keys.pressed = handledKeys;
+        handleKeys(keys);
+        navigator.setTransform(shared);
+      }
+    }
+    if (!go) break;
     const NavigationTransform& nav = navigator.transform();
+    // The wand's pick against the scene as rendered last (the same on every rank).
     if (wand.present) {
       const Vec3d origin = wand.roomFromWand.position;
       const Vec3d dir = wand.roomFromWand.orientation * Vec3d(0, 0, -1);
@@ -402,36 +470,25 @@ int runApplication(Application& app, AppOptions o) {
       picker.sceneChanged(applied.meshes);
       scheduler.sceneChanged();
     }
-    navCsv << navigationRow(k, nav) << "\n";
+    if (root) navCsv << navigationRow(k, nav) << "\n";
 
     const FrameRecord& r = scheduler.runFrame();
-    if (!o.script) input = presenter->poll();
+    if (cluster) cluster->frameDone(r);
+    const PresentInput polled = presenter->poll();  // keeps every rank's windows responsive
+    if (!o.script) input = polled;
     lastPoll = clock.now();
-    if (pressed(input, Key::O)) scheduler.setOverlay(!scheduler.overlay());
-    if (pressed(input, Key::P)) {  // the next stereo packing on every output (P cycles through them all)
-      packing = static_cast<StereoPacking>((static_cast<int>(packing) + 1) % static_cast<int>(StereoPacking::Count));
-      const std::string what = presenter->setPacking(packing);
-      std::fprintf(stderr, "packing: %s%s%s\n", std::string(packingName(packing)).c_str(), what.empty() ? "" : ": ",
-                   what.c_str());
-      scheduler.sceneChanged();
+    if (root) {
+      handleKeys(input);
+      handledKeys = input.pressed;
     }
-    if (pressed(input, Key::F3)) {  // swap the eyes on every output
-      swapEyes = !swapEyes;
-      presenter->setSwapEyes(swapEyes);
-      scheduler.sceneChanged();
-    }
-    if (pressed(input, Key::F2)) {
-      alignMode = !alignMode;
-      scheduler.sceneChanged();  // the next frame is presented anew
-    }
-    if (!o.head) simulated.update(headInput(input), lastDisplay < 0 ? 0.0 : r.displayTime - lastDisplay);
-    lastHead = o.head ? scheduler.renderedFrame().roomFromHead : simulated.roomFromHead();
+    if (root && !o.head) simulated.update(headInput(input), lastDisplay < 0 ? 0.0 : r.displayTime - lastDisplay);
+    lastHead = o.head || !root ? scheduler.renderedFrame().roomFromHead : simulated.roomFromHead();
     if (lastDisplay < 0) firstDisplay = r.displayTime;
     lastDisplay = r.displayTime;
     if (progress && (k % 30 == 0))
       std::fprintf(stderr, "\r  frame %llu  %.1f ms  missed %llu  level %d   ", static_cast<unsigned long long>(k + 1),
                    r.totalMs, static_cast<unsigned long long>(scheduler.stats().missed), r.level);
-    if (input.closeRequested) break;
+    if (input.closeRequested) stop = true;
   }
   if (progress) std::fprintf(stderr, "\n");
   app.shutdown();
@@ -440,7 +497,7 @@ int runApplication(Application& app, AppOptions o) {
     sixDofThread.join();
   }
   if (wandDriver) wandDriver.reset();
-  if (o.writeReport) {
+  if (o.writeReport && root) {
     RunReportInfo info;
     info.title = o.title;
     info.rateHz = rate;
@@ -450,7 +507,12 @@ int runApplication(Application& app, AppOptions o) {
     info.degradationEnabled = so.degradation.enabled;
     info.presenter = presenter->describe();
     info.poseSource = source;
-    writeRunReport(o.out, display, scene, scheduler, info);
+    if (cluster) {
+      info.clusterLog = &cluster->log();
+      info.clusterNode = o.cluster.get();
+      info.clusterDisplay = &display;
+    }
+    writeRunReport(o.out, own, scene, scheduler, info);
   }
   return 0;
 }

@@ -43,7 +43,10 @@ void writeRunReport(const std::filesystem::path& out, const DisplayConfig& displ
   for (const WallConfig& w : display.walls)
     for (Eye e : eyes) csv << "," << w.output << "_" << eyeName(e) << "_ms";
   csv << ",render_ms,present_ms,total_ms,missed,vsyncs_dropped,reused,level,samples,scale,views_rasterized,"
-         "views_cleared,views_copied\n";
+         "views_cleared,views_copied";
+  const bool cluster = info.clusterLog && info.clusterNode && info.clusterDisplay;
+  if (cluster) ClusterStatsLog::csvHeader(csv, info.clusterNode->size());
+  csv << "\n";
   std::vector<double> totalMs, renderMs, presentMs, ageMs;
   for (const FrameRecord& r : recs) {
     csv << r.index << "," << formatFixed(r.displayTime - t0, 6) << "," << formatFixed(r.intervalMs, 4) << ","
@@ -52,7 +55,10 @@ void writeRunReport(const std::filesystem::path& out, const DisplayConfig& displ
     csv << "," << formatFixed(r.renderMs, 4) << "," << formatFixed(r.presentMs, 4) << "," << formatFixed(r.totalMs, 4)
         << "," << (r.missed ? 1 : 0) << "," << r.vsyncsDropped << "," << (r.reused ? 1 : 0) << "," << r.level << ","
         << r.samples << "," << jsonNumber(r.scale) << "," << r.viewsRasterized << "," << r.viewsCleared << ","
-        << r.viewsCopied << "\n";
+        << r.viewsCopied;
+    const std::size_t i = static_cast<std::size_t>(&r - recs.data());
+    if (cluster && i < info.clusterLog->frames()) info.clusterLog->csvCells(csv, i);
+    csv << "\n";
     totalMs.push_back(r.totalMs);
     if (!r.reused) renderMs.push_back(r.renderMs);
     presentMs.push_back(r.presentMs);
@@ -99,7 +105,12 @@ void writeRunReport(const std::filesystem::path& out, const DisplayConfig& displ
   js << "], \"frames_degraded\": " << degradedFrames << ", \"seconds_degraded\": " << jsonNumber(degradedSeconds)
      << "},\n  \"threads\": " << info.threads << ",\n  \"samples\": " << info.samples
      << ",\n  \"presenter\": " << jsonQuote(info.presenter) << ",\n  \"pose_source\": " << jsonQuote(info.poseSource)
-     << ",\n  \"display\": " << jsonQuote(display.file) << ",\n  \"scene\": " << jsonQuote(scene.source) << "\n}\n";
+     << ",\n  \"display\": " << jsonQuote(display.file) << ",\n  \"scene\": " << jsonQuote(scene.source);
+  if (cluster) {
+    js << ",\n  ";
+    info.clusterLog->writeJson(js, *info.clusterNode, *info.clusterDisplay);
+  }
+  js << "\n}\n";
   js.close();
 
   std::printf("%zu frames at %g Hz in %.2f s: frame time p50 %.2f ms, p99 %.2f ms; %llu missed the %.2f ms budget, "

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cavern/base/Error.h"
 #include "cavern/frame/Overlay.h"
 #include "cavern/frame/Upscale.h"
 
@@ -157,11 +158,12 @@ const FrameRecord& FrameScheduler::runFrame() {
   rec.index = mStats.frames;
 
   // Quality for this frame, decided before it starts (a frame predicted to miss degrades first).
-  const int level = mDegradation.chooseLevel(T);
-  const QualityLevel& quality = mDegradation.quality(level);
-  rec.level = level;
-  if (level != mEstimateLevel) mRecentWork.clear();  // the estimate is per level
-  mEstimateLevel = level;
+  int level = mDegradation.chooseLevel(T);
+  auto useLevel = [&](int l) {
+    if (l != mEstimateLevel) mRecentWork.clear();  // the estimate is per level
+    mEstimateLevel = l;
+  };
+  useLevel(level);
 
   // When the frame is displayed and when it starts.
   if (mOptions.mode == FrameClockMode::FrameClock) {
@@ -183,11 +185,26 @@ const FrameRecord& FrameScheduler::runFrame() {
     mClock->waitUntil(rec.displayTime - need);  // start as late as the estimate allows
     rec.renderStart = mClock->now();
   }
+  // One pose for every wall of the frame, predicted to its display time.
+  HeadSample head = sampleHead(rec.displayTime, rec.renderStart, rec);
+  if (mOptions.agree) {  // a cluster: rank 0's display time, pose and level for every rank
+    FrameAgreement a{rec.index, rec.displayTime, head.roomFromHead, rec.pose, rec.poseAgeMs, level};
+    mOptions.agree(a);
+    if (a.level < 0 || static_cast<std::size_t>(a.level) >= mDegradation.levels().size())
+      throw Error("frame " + std::to_string(rec.index) + ": the agreed quality level " + std::to_string(a.level) +
+                  " is not one of this process's " + std::to_string(mDegradation.levels().size()) +
+                  " (ranks started with different options?)");
+    rec.displayTime = a.displayTime;
+    head.roomFromHead = a.roomFromHead;
+    rec.pose = a.pose;
+    rec.poseAgeMs = a.poseAgeMs;
+    level = a.level;
+    useLevel(level);
+  }
+  const QualityLevel& quality = mDegradation.quality(level);
+  rec.level = level;
   rec.intervalMs = rec.index == 0 ? T * 1000.0 : (rec.displayTime - mLastDisplay) * 1000.0;
   mLastDisplay = rec.displayTime;
-
-  // One pose for every wall of the frame, predicted to its display time.
-  const HeadSample head = sampleHead(rec.displayTime, rec.renderStart, rec);
 
   // Render, or re-present when nothing changed.
   RenderWork work;

@@ -35,3 +35,27 @@ add_test(NAME mpi_replay_wall_without_rank COMMAND ${CAVERN_MPIRUN} -np 2 $<TARG
          --out ${CMAKE_CURRENT_BINARY_DIR}/norank_work)
 set_tests_properties(mpi_replay_wall_without_rank PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 120
   PASS_REGULAR_EXPRESSION "wall \"floor\" is assigned to rank 2 .*only 2 rank\\(s\\) run")
+
+# `cavern run --cluster`: rank 0's keys, head, wand and navigation replayed on every rank; images
+# and view manifests byte-identical to one process for 1, 2, 3 ranks; the one-ulp control fails.
+add_test(NAME mpi_run_bit_identical
+  COMMAND ${CMAKE_COMMAND} -DCAVERN=$<TARGET_FILE:cavern> "-DMPIRUN=${_mpirun_arg}"
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_work -P ${CMAKE_CURRENT_SOURCE_DIR}/ClusterRunTest.cmake)
+set_tests_properties(mpi_run_bit_identical PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 600)
+# Degradation decided by rank 0 and followed by every rank (run and replay --degrade).
+add_test(NAME mpi_degrade_rank0_decides
+  COMMAND ${CMAKE_COMMAND} -DCAVERN=$<TARGET_FILE:cavern> "-DMPIRUN=${_mpirun_arg}"
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/degrade_work -P ${CMAKE_CURRENT_SOURCE_DIR}/ClusterDegradeTest.cmake)
+set_tests_properties(mpi_degrade_rank0_decides PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 300)
+# A stalled rank in `cavern run`: named by rank 0, the job ends.
+add_test(NAME mpi_run_stall_named COMMAND ${CAVERN_MPIRUN} -np 2 $<TARGET_FILE:cavern> run --cluster --headless
+         --frames 6 --threads 1 --quiet --barrier-timeout 1.5 --cluster-stall 1:3
+         --out ${CMAKE_CURRENT_BINARY_DIR}/run_stall_work)
+set_tests_properties(mpi_run_stall_named PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "swap barrier of frame 3: rank 1 \\(host [^)]+\\) did not arrive within 1.5 s")
+# A window that shows walls of two ranks (cave4_windows.json's console) is refused at start-up.
+add_test(NAME mpi_run_window_split_refused COMMAND ${CAVERN_MPIRUN} -np 2 $<TARGET_FILE:cavern> run --cluster
+         --headless --frames 1 --quiet --display ${PROJECT_SOURCE_DIR}/display_configs/cave4_windows.json
+         --out ${CMAKE_CURRENT_BINARY_DIR}/run_split_work)
+set_tests_properties(mpi_run_window_split_refused PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "cave4_windows.json:[0-9]+: /outputs/windows/4: window \"console\" shows walls on different ranks")

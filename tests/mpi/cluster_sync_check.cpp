@@ -23,8 +23,9 @@ ClusterFrameState expected(int64_t k) {
   s.headPosition[0] = std::sin(a), s.headPosition[1] = 1.7 + 0.01 * std::cos(3 * a), s.headPosition[2] = 0.5 * a;
   s.headOrientation[0] = std::cos(a / 2), s.headOrientation[2] = std::sin(a / 2);
   s.sceneVersion = uint64_t(k / 7);
-  s.samples = (k % 3 == 0) ? 4 : 1;
-  s.resolutionScale = (k % 5 == 0) ? 0.75f : 1.0f;
+  s.level = int32_t(k % 3);
+  s.poseStatus = int32_t(k % 4);
+  s.poseAgeMs = 0.25 * double(k);
   s.payloadBytes = uint32_t(k % 4 == 0 ? 1000 + k : 0);
   return s;
 }

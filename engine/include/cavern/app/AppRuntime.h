@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cavern/app/Application.h"
+#include "cavern/cluster/ClusterNode.h"
 #include "cavern/trackers/PoseSource.h"
 #include "cavern/trackers/TrackerSpec.h"
 
@@ -39,6 +40,16 @@ struct AppOptions {
   std::function<PresentInput(uint64_t frame)> script;
   // Navigation replay: when set, the transform of frame k comes from here instead of input.
   std::function<std::optional<NavigationTransform>(uint64_t frame)> navigationTrack;
+  // Headless with saveFrames: also write <output>_<eye>_NNNNNN.view beside the images (the view's
+  // eye and clip-from-room matrix in hexadecimal floats; the cluster determinism tests).
+  bool viewManifests = false;
+  // A cluster run (startClusterNode; null: one process). Rank 0 owns the head tracker (only its
+  // `head` is used), wand, navigator device, keyboard and mouse, navigation and frame clock, and
+  // writes the figures with every rank's; every rank renders and presents its own walls (its
+  // windows only), runs the application on rank 0's inputs, and waits at a swap barrier before
+  // each present. Quality levels are rank 0's (its frame time includes the barrier wait, so the
+  // slowest rank degrades the cluster).
+  std::shared_ptr<ClusterNode> cluster;
 };
 
 // Keys: the simulated head as `cavern run --help` says (W/S/A/D, arrows, Q/E, C, Shift, Space,

@@ -20,8 +20,9 @@ struct ClusterFrameState {
   // roomFromScene: translation xyz, rotation about up as w x y (informative), yaw (radians), scale.
   double navigation[8] = {0, 0, 0, 1, 0, 0, 0, 1};
   uint64_t sceneVersion = 0;       // bumped by rank 0 for every scene change (payload follows)
-  int32_t samples = 1;             // anti-aliasing samples rank 0's degradation chose
-  float resolutionScale = 1.0f;    // resolution scale rank 0's degradation chose
+  int32_t level = 0;               // the quality level rank 0's degradation chose (0: full)
+  int32_t poseStatus = 0;          // rank 0's PoseStatus for the head (fresh, or held and why)
+  double poseAgeMs = 0.0;          // rank 0's pose age at render start
   uint32_t flags = 0;              // STOP: this is the last frame
   uint32_t payloadBytes = 0;       // size of the payload broadcast after the state (scene changes)
 
@@ -40,6 +41,8 @@ struct RankFrameStats {
   double syncMs = 0.0;         // time spent receiving the frame state
   int32_t viewsRendered = 0;   // wall x eye views this rank rasterized (only its own walls)
   int32_t viewsSkipped = 0;    // views it cleared without rasterizing (nothing in the frustum)
+  int32_t level = 0;           // the quality level it rendered at (every rank: rank 0's)
+  int32_t reused = 0;          // 1: it re-presented the previous frame (nothing changed)
 };
 
 class ClusterSync {

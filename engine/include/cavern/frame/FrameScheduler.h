@@ -40,6 +40,17 @@ enum class FrameClockMode : uint8_t {
   FrameClock,
 };
 
+// What one process decided for a frame before rendering it, offered to a cluster's agreement
+// hook (FrameSchedulerOptions::agree) so that every rank renders the same frame.
+struct FrameAgreement {
+  uint64_t index = 0;
+  double displayTime = 0.0;
+  Pose roomFromHead;              // the pose every wall of the frame is rendered with
+  PoseStatus pose = PoseStatus::Fresh;
+  double poseAgeMs = 0.0;
+  int level = 0;                  // degradation level (index into the controller's levels)
+};
+
 struct FrameSchedulerOptions {
   double rateHz = 90.0;      // one rate per process (DisplayConfig::viewer.rateHz)
   FrameClockMode mode = FrameClockMode::Realtime;
@@ -52,6 +63,12 @@ struct FrameSchedulerOptions {
   bool reuseUnchanged = true;  // same pose, scene and quality as the last frame: re-present it
   bool overlay = false;      // statistics drawn into the presented images (toggle: setOverlay)
   DegradationOptions degradation;
+  // A cluster's agreement (empty: none): called once per frame after this process chose the
+  // frame's display time, pose and quality level, before rendering. A cluster's rank 0 sends its
+  // choice; every other rank replaces its own with rank 0's (and runs on FrameClockMode::FrameClock,
+  // paced by rank 0's broadcasts rather than its own clock). The level must be one of this
+  // scheduler's (every rank builds the same levels from the same options).
+  std::function<void(FrameAgreement&)> agree;
 };
 
 // Timings and decisions of one frame. Times are seconds on the scheduler's clock, durations ms.
