@@ -30,6 +30,9 @@ ShadeContext makeShadeContext(const Lights& lights, const Material& material, bo
                   : nullptr;
   s.specular = material.specular;
   s.shininess = material.shininess;
+  if (material.shininess >= 1.0f && material.shininess <= float(MAX_WHOLE_SHININESS) &&
+      material.shininess == std::floor(material.shininess))
+    s.wholeShininess = int(material.shininess);
   s.unlit = material.unlit;
   return s;
 }

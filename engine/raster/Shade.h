@@ -19,8 +19,14 @@ struct ShadeContext {
   const TextureView* texture = nullptr;        // null: none (or unusable, or no uvs)
   float specular = 0.0f;
   float shininess = 1.0f;
+  // shininess when it is a whole number in [1, MAX_WHOLE_SHININESS] (glTF's rough materials give
+  // 1, the defaults 32 and 64), else 0: the per-pixel power is then exact multiplies (and one
+  // square root for odd exponents) instead of the exp2/log2 polynomials.
+  int wholeShininess = 0;
   bool unlit = false;
 };
+
+inline constexpr int MAX_WHOLE_SHININESS = 1024;
 
 ShadeContext makeShadeContext(const Lights& lights, const Material& material, bool hasUvs) noexcept;
 
@@ -37,9 +43,10 @@ Vec4f lightSurface(const ShadeContext& context, const Vec4f& base, const Vec3f& 
 Vec4f shadeFragment(const ShadeContext& context, const Vec3f& eyePosition, const Vec3f& unitNormal,
                     const Vec2f& uv) noexcept;
 
-// lightSurface for eight pixels at once; the specular power uses simd::powUnit: exp2 and log2
-// polynomials (powUnit(x, y) relative error about y * 2.2e-7 + 8e-8: 4e-6 at shininess 32, far
-// under one 8-bit step). base and out are r, g, b, a.
+// lightSurface for eight pixels at once. The specular power is exact multiplies by squaring for
+// a whole shininess (context.wholeShininess; relative error about shininess * 6e-8) and
+// simd::powUnit otherwise: exp2 and log2 polynomials (powUnit(x, y) relative error about
+// y * 2.2e-7 + 8e-8: 4e-6 at shininess 32, far under one 8-bit step). base and out are r, g, b, a.
 // (Inline: it runs in the per-pixel loop, whose vectors must stay in registers.)
 inline void lightSurface8(const ShadeContext& context, const simd::vf8 base[4], const simd::vf8 eyePosition[3],
                           const simd::vf8 unitNormal[3], simd::vf8 out[4]) noexcept;
@@ -50,20 +57,39 @@ using simd::splat;
 using simd::vf8;
 using simd::vi8;
 
-inline void addLight8(const vf8 n[3], const vf8 v[3], const vf8 l[3], const vf8 radiance[3], const vf8 base[3],
-               const ShadeContext& s, vf8 rgb[3]) noexcept {
+// x^(e / 2) for x in [0, 1] and a whole e >= 1: sqrt(x) for the odd half, then x^floor(e / 2)
+// by squaring.
+inline vf8 powHalfWhole(vf8 x, int e) noexcept {
+  vf8 r = (e & 1) ? simd::sqrt(x) : splat(1.0f);
+  bool first = !(e & 1);
+  for (int k = e >> 1; k; k >>= 1) {
+    if (k & 1) {
+      r = first ? x : r * x;
+      first = false;
+    }
+    if (k >> 1) x = x * x;
+  }
+  return r;
+}
+
+// One light's diffuse and specular terms. w: the view vector V scaled by |P| (-P, or +z where
+// P = 0) and wLen its length, so that H = L + V is parallel to L |P| + W: no division for V.
+inline void addLight8(const vf8 n[3], const vf8 w[3], vf8 wLen, const vf8 l[3], const vf8 radiance[3],
+                      const vf8 base[3], const ShadeContext& s, vf8 rgb[3]) noexcept {
   const vf8 nDotL = n[0] * l[0] + n[1] * l[1] + n[2] * l[2];
   const vi8 lit = nDotL > splat(0.0f);
   if (!simd::bits(lit)) return;
   vf8 spec = splat(0.0f);
   if (s.specular != 0.0f) {
     // (N.H / |H|)^shininess = ((N.H)^2 / H.H)^(shininess / 2) where N.H > 0: no square root.
-    const vf8 h[3] = {l[0] + v[0], l[1] + v[1], l[2] + v[2]};
+    const vf8 h[3] = {l[0] * wLen + w[0], l[1] * wLen + w[1], l[2] * wLen + w[2]};
     const vf8 hh = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
     const vf8 nh = n[0] * h[0] + n[1] * h[1] + n[2] * h[2];
     const vi8 ok = (hh > splat(0.0f)) & (nh > splat(0.0f));
     const vf8 cos2 = simd::vmin(nh * nh / simd::select(ok, hh, splat(1.0f)), splat(1.0f));
-    spec = simd::select(ok, splat(s.specular) * simd::powUnit(cos2, 0.5f * s.shininess), splat(0.0f));
+    const vf8 power = s.wholeShininess ? powHalfWhole(cos2, s.wholeShininess)
+                                       : simd::powUnit(cos2, 0.5f * s.shininess);
+    spec = simd::select(ok, splat(s.specular) * power, splat(0.0f));
   }
   for (int c = 0; c < 3; ++c)
     rgb[c] += simd::select(lit, radiance[c] * (base[c] * nDotL + spec), splat(0.0f));
@@ -84,14 +110,14 @@ inline void lightSurface8(const ShadeContext& s, const simd::vf8 base[4], const 
   vf8 rgb[3] = {base[0] * splat(s.ambient.x), base[1] * splat(s.ambient.y), base[2] * splat(s.ambient.z)};
   const vf8 pLen = simd::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
   const vi8 pOk = pLen > splat(0.0f);
-  const vf8 invP = splat(-1.0f) / simd::select(pOk, pLen, splat(1.0f));
-  const vf8 v[3] = {simd::select(pOk, p[0] * invP, splat(0.0f)), simd::select(pOk, p[1] * invP, splat(0.0f)),
-                    simd::select(pOk, p[2] * invP, splat(1.0f))};
+  const vf8 wLen = simd::select(pOk, pLen, splat(1.0f));
+  const vf8 w[3] = {simd::select(pOk, -p[0], splat(0.0f)), simd::select(pOk, -p[1], splat(0.0f)),
+                    simd::select(pOk, -p[2], splat(1.0f))};
   if (s.hasDirectional) {
     const vf8 l[3] = {splat(s.directionalTowards.x), splat(s.directionalTowards.y), splat(s.directionalTowards.z)};
     const vf8 radiance[3] = {splat(s.directionalColour.x), splat(s.directionalColour.y),
                              splat(s.directionalColour.z)};
-    shade_detail::addLight8(n, v, l, radiance, base, s, rgb);
+    shade_detail::addLight8(n, w, wLen, l, radiance, base, s, rgb);
   }
   if (s.hasPoint) {
     const vf8 toLight[3] = {splat(s.pointPosition.x) - p[0], splat(s.pointPosition.y) - p[1],
@@ -104,7 +130,7 @@ inline void lightSurface8(const ShadeContext& s, const simd::vf8 base[4], const 
     const vf8 atten = simd::select(ok, invD * invD, splat(0.0f));
     const vf8 radiance[3] = {splat(s.pointColour.x) * atten, splat(s.pointColour.y) * atten,
                              splat(s.pointColour.z) * atten};
-    shade_detail::addLight8(n, v, l, radiance, base, s, rgb);
+    shade_detail::addLight8(n, w, wLen, l, radiance, base, s, rgb);
   }
   for (int c = 0; c < 3; ++c) out[c] = rgb[c];
 }
