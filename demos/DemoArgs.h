@@ -26,11 +26,19 @@ inline const char* OPTIONS_HELP =
     "  --out DIR         where frames.csv, summary.json, navigation.csv go\n"
     "  --keys SCRIPT     scripted keys for headless runs, e.g. \"I:0-20,G:5-9\"\n"
     "  --navigation FILE replay a navigation.csv instead of navigating\n"
-    "  --frame-clock     frame k at t = k / rate (deterministic)\n";
+    "  --frame-clock     frame k at t = k / rate (deterministic)\n"
+    "  --cluster         spread the walls over `mpirun -np N` ranks (rank 0 owns the devices; see\n"
+    "                    `cavern run --help`)\n";
+
+// What the options name besides AppOptions' own fields.
+struct Choices {
+  std::string display, scene;
+  std::optional<cavern::TrackerSpec> head;
+  bool cluster = false;
+};
 
 // Fills `o` from argv; returns false (after printing why) on a bad option.
-inline bool parse(int argc, char** argv, cavern::AppOptions& o, std::string& display, std::string& scene,
-                  std::optional<cavern::TrackerSpec>& head, const char* usage) {
+inline bool parse(int argc, char** argv, cavern::AppOptions& o, Choices& c, const char* usage) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -44,11 +52,11 @@ inline bool parse(int argc, char** argv, cavern::AppOptions& o, std::string& dis
       std::printf("%s%s", usage, OPTIONS_HELP);
       std::exit(0);
     } else if (a == "--display") {
-      display = value();
+      c.display = value();
     } else if (a == "--scene") {
-      scene = value();
+      c.scene = value();
     } else if (a == "--tracker") {
-      head = cavern::parseTrackerSpec(value());
+      c.head = cavern::parseTrackerSpec(value());
     } else if (a == "--wand") {
       o.wand = cavern::parseTrackerSpec(value());
     } else if (a == "--frames") {
@@ -65,6 +73,8 @@ inline bool parse(int argc, char** argv, cavern::AppOptions& o, std::string& dis
       o.navigationTrack = cavern::readNavigationTrack(value());
     } else if (a == "--frame-clock") {
       o.frameClock = true;
+    } else if (a == "--cluster") {
+      c.cluster = true;
     } else {
       std::fprintf(stderr, "unknown option %s\n%s%s", a.c_str(), usage, OPTIONS_HELP);
       return false;
@@ -73,13 +83,16 @@ inline bool parse(int argc, char** argv, cavern::AppOptions& o, std::string& dis
   return true;
 }
 
-// Opens the head tracker with the display's tracking calibration and filters ("tracking").
-inline void openHead(cavern::AppOptions& o, const std::optional<cavern::TrackerSpec>& spec) {
-  if (!spec) return;
+// Loads the display, starts the cluster (--cluster) and opens the head tracker (on rank 0 only)
+// with the display's tracking calibration and filters ("tracking").
+inline void start(cavern::AppOptions& o, const Choices& c) {
+  o.display = cavern::loadDisplayConfig(c.display);
+  if (c.cluster) o.cluster = cavern::startClusterNode(o.display, cavern::ClusterNodeOptions{});
+  if (!c.head || (o.cluster && !o.cluster->root())) return;
   cavern::TrackerOpenOptions to;
   to.live = cavern::liveSourceOptionsFrom(o.display.tracking, o.display.viewer.tracking, o.display.file, &o.display.notes);
-  o.head = cavern::openTracker(*spec, to);
-  o.headTimesFromStart = spec->kind == cavern::TrackerKind::Replay;
+  o.head = cavern::openTracker(*c.head, to);
+  o.headTimesFromStart = c.head->kind == cavern::TrackerKind::Replay;
 }
 
 }  // namespace demo

@@ -94,14 +94,13 @@ int main(int argc, char** argv) {
     cavern::AppOptions o;
     o.title = "cave animation";
     o.out = "cave_animation_out";
-    std::optional<cavern::TrackerSpec> head;
-    std::string display = CAVERN_SOURCE_DIR "/display_configs/cave4.json", scene;
-    if (!demo::parse(argc, argv, o, display, scene, head, "usage: demo_cave_animation [options]\n")) return 2;
-    o.display = cavern::loadDisplayConfig(display);
-    demo::openHead(o, head);
+    demo::Choices c;
+    c.display = CAVERN_SOURCE_DIR "/display_configs/cave4.json";
+    if (!demo::parse(argc, argv, o, c, "usage: demo_cave_animation [options]\n")) return 2;
+    demo::start(o, c);
     cavern::Placement place;
     place.roomUp = o.display.up;
-    o.scene = scene.empty() ? cavern::makeDefaultScene(o.display.up) : cavern::loadGltf(scene, place);
+    o.scene = c.scene.empty() ? cavern::makeDefaultScene(o.display.up) : cavern::loadGltf(c.scene, place);
     CaveAnimation app;
     return cavern::runApplication(app, std::move(o));
   } catch (const cavern::Error& e) {

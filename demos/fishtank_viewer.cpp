@@ -48,18 +48,17 @@ int main(int argc, char** argv) {
     cavern::AppOptions o;
     o.title = "fish-tank viewer";
     o.out = "fishtank_out";
-    std::optional<cavern::TrackerSpec> head;
-    std::string display = CAVERN_SOURCE_DIR "/display_configs/fishtank.json", scene;
-    if (!demo::parse(argc, argv, o, display, scene, head, "usage: demo_fishtank_viewer [options]\n")) return 2;
-    o.display = cavern::loadDisplayConfig(display);
-    demo::openHead(o, head);
+    demo::Choices c;
+    c.display = CAVERN_SOURCE_DIR "/display_configs/fishtank.json";
+    if (!demo::parse(argc, argv, o, c, "usage: demo_fishtank_viewer [options]\n")) return 2;
+    demo::start(o, c);
     // The scene fills a 25 cm box just behind the monitor's centre.
     cavern::Placement place;
     place.boxSize = 0.25;
     place.roomUp = o.display.up;
     const cavern::Screen& s = o.display.walls.front().screen;
     place.boxCentre = s.centre() - 0.15 * glm::normalize(glm::cross(s.lowerRight - s.lowerLeft, s.upperLeft - s.lowerLeft));
-    o.scene = scene.empty() ? cavern::makeDefaultScene(o.display.up) : cavern::loadGltf(scene, place);
+    o.scene = c.scene.empty() ? cavern::makeDefaultScene(o.display.up) : cavern::loadGltf(c.scene, place);
     FishTankViewer app;
     return cavern::runApplication(app, std::move(o));
   } catch (const cavern::Error& e) {

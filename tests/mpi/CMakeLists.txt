@@ -42,6 +42,11 @@ add_test(NAME mpi_run_bit_identical
   COMMAND ${CMAKE_COMMAND} -DCAVERN=$<TARGET_FILE:cavern> "-DMPIRUN=${_mpirun_arg}"
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_work -P ${CMAKE_CURRENT_SOURCE_DIR}/ClusterRunTest.cmake)
 set_tests_properties(mpi_run_bit_identical PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 600)
+# The animated demo application on a cluster: its animation and wand grab are identical on every rank.
+add_test(NAME mpi_demo_bit_identical
+  COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:demo_cave_animation> "-DMPIRUN=${_mpirun_arg}"
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/demo_work -P ${CMAKE_CURRENT_SOURCE_DIR}/ClusterRunTest.cmake)
+set_tests_properties(mpi_demo_bit_identical PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 600)
 # Degradation decided by rank 0 and followed by every rank (run and replay --degrade).
 add_test(NAME mpi_degrade_rank0_decides
   COMMAND ${CMAKE_COMMAND} -DCAVERN=$<TARGET_FILE:cavern> "-DMPIRUN=${_mpirun_arg}"

@@ -3,9 +3,18 @@
 # head motion, a stereo-packing switch) and the gaze wand replayed on every rank; each rank
 # rasterized only its own walls; a run whose rank 1 moves the head by one ulp of a metre must fail
 # the comparison (the control).
-#   -DCAVERN=... -DMPIRUN="mpirun;--allow-run-as-root;..." -DWORK=dir
-set(args run --headless --frame-clock --frames 3 --save-frames --view-manifests --threads 1 --quiet
-         --wand gaze --keys "I:0-2,W:1-2,Q:2,P:1")
+# With -DDEMO=<demo_cave_animation>: the same comparison for the animated, wand-grabbing demo
+# application (its edits made on every rank from rank 0's inputs), 6 frames, no control.
+#   -DCAVERN=... -DMPIRUN="mpirun;--allow-run-as-root;..." -DWORK=dir [-DDEMO=...]
+if(DEFINED DEMO)
+  set(CAVERN ${DEMO})
+  set(args --headless --frame-clock --frames 6 --save-frames --keys "I:0-5,G:2-4")
+  set(expected_files 24)  # 6 frames x 4 walls
+else()
+  set(args run --headless --frame-clock --frames 3 --save-frames --view-manifests --threads 1 --quiet
+           --wand gaze --keys "I:0-2,W:1-2,Q:2,P:1")
+  set(expected_files 36)  # 3 frames x 4 walls: one image per wall and two view manifests
+endif()
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 
@@ -47,9 +56,19 @@ endfunction()
 run_or_fail("one process" ${CAVERN} ${args} --out ${WORK}/ref)
 frame_files(${WORK}/ref ref_files)
 list(LENGTH ref_files n_ref)
-# 3 frames x 4 walls: one image per wall (its window) and two view manifests (left, right eye).
-if(NOT n_ref EQUAL 36)
-  message(FATAL_ERROR "the reference run wrote ${n_ref} frame files, expected 36: ${ref_files}")
+if(NOT n_ref EQUAL expected_files)
+  message(FATAL_ERROR "the reference run wrote ${n_ref} frame files, expected ${expected_files}: ${ref_files}")
+endif()
+if(DEFINED DEMO)
+  foreach(np 2 3)
+    run_or_fail("${np} ranks" ${MPIRUN} -np ${np} ${CAVERN} ${args} --cluster --out ${WORK}/np${np})
+    differing(${WORK}/np${np} bad)
+    if(bad)
+      message(FATAL_ERROR "${np} ranks: not byte-identical to one process: ${bad}")
+    endif()
+    message(STATUS "${np} ranks: ${n_ref} frame files byte-identical to one process")
+  endforeach()
+  return()
 endif()
 # The packing switch (P after frame 1) must show: frame 2's images differ in size from frame 0's.
 file(SIZE ${WORK}/ref/frames/front_000000.png s0)
@@ -83,7 +102,7 @@ foreach(np 1 2 3)
   if(NOT total EQUAL 24)
     message(FATAL_ERROR "${np} ranks: ${total} views rasterized in all, expected 24")
   endif()
-  message(STATUS "${np} ranks: 36 frame files byte-identical to one process; views per rank as assigned")
+  message(STATUS "${np} ranks: ${n_ref} frame files byte-identical to one process; views per rank as assigned")
 endforeach()
 
 run_or_fail("perturbed" ${MPIRUN} -np 2 ${CAVERN} ${args} --cluster --cluster-perturb-rank 1 --out ${WORK}/perturbed)
