@@ -51,6 +51,26 @@ std::array<int32_t, GUESS_COUNT> makeGuesses() {
 
 const std::array<int32_t, GUESS_COUNT> GUESSES = makeGuesses();
 
+// The eight-lane encoder's single table: per bucket, the guess (low 8 bits) and where in the
+// bucket the next threshold lies, as the low 23 - MANTISSA_BITS bits of its float (bits 8..24;
+// 1 << (23 - MANTISSA_BITS) when it lies beyond the bucket). For positive floats x >= t exactly
+// when bits(x) >= bits(t), so comparing the low bits inside the bucket is the threshold test:
+// one gather per channel instead of two.
+constexpr int IN_BUCKET_BITS = 23 - MANTISSA_BITS;
+
+std::array<int32_t, GUESS_COUNT> makeEncodeTable() {
+  std::array<int32_t, GUESS_COUNT> e{};
+  for (size_t i = 0; i < GUESS_COUNT; ++i) {
+    const uint32_t lower = LOWEST_BITS + (uint32_t(i) << IN_BUCKET_BITS);
+    const uint32_t next = std::bit_cast<uint32_t>(THRESHOLDS[size_t(GUESSES[i])]);  // > lower
+    const uint32_t offset = next - lower < (1u << IN_BUCKET_BITS) ? next - lower : (1u << IN_BUCKET_BITS);
+    e[i] = GUESSES[i] | int32_t(offset << 8);
+  }
+  return e;
+}
+
+const std::array<int32_t, GUESS_COUNT> ENCODE = makeEncodeTable();
+
 }  // namespace
 
 namespace {
@@ -98,20 +118,16 @@ vi8 encode8(vf8 x) noexcept {
   vi8 bitsX;
   std::memcpy(&bitsX, &x, sizeof bitsX);
   const vi8 inRange = (x >= splat(std::bit_cast<float>(LOWEST_BITS))) & (x < splat(1.0f));
-  const vi8 raw = (bitsX - int32_t(LOWEST_BITS)) >> (23 - MANTISSA_BITS);
+  const vi8 raw = (bitsX - int32_t(LOWEST_BITS)) >> IN_BUCKET_BITS;
   const vi8 index = inRange ? raw : splati(0);
-  vi8 guess;
-  vf8 threshold;
+  vi8 entry;
 #if defined(__AVX2__)
-  guess = (vi8)_mm256_i32gather_epi32(GUESSES.data(), (__m256i)index, 4);
-  threshold = (vf8)_mm256_i32gather_ps(THRESHOLDS.data(), (__m256i)guess, 4);
+  entry = (vi8)_mm256_i32gather_epi32(ENCODE.data(), (__m256i)index, 4);
 #else
-  for (int j = 0; j < simd::LANES; ++j) {
-    guess[j] = GUESSES[size_t(index[j])];
-    threshold[j] = THRESHOLDS[size_t(guess[j])];
-  }
+  for (int j = 0; j < simd::LANES; ++j) entry[j] = ENCODE[size_t(index[j])];
 #endif
-  const vi8 code = guess + ((x >= threshold) & 1);
+  const vi8 inBucket = bitsX & ((1 << IN_BUCKET_BITS) - 1);
+  const vi8 code = (entry & 255) + ((inBucket >= (entry >> 8)) & 1);
   return inRange ? code : ((x >= splat(1.0f)) & 255);
 }
 
@@ -122,6 +138,13 @@ vu8 packSrgba8x8(const vf8 rgba[4]) noexcept {
   // NaN alpha: vmax(NaN, 0) keeps 0 (the comparison fails), like the scalar clamp.
   const vi8 alpha = __builtin_convertvector(a * splat(255.0f) + splat(0.5f), vi8);
   return (vu8)(encode8(rgba[0]) | (encode8(rgba[1]) << 8) | (encode8(rgba[2]) << 16) | (alpha << 24));
+}
+
+void packSrgba8x8Arrays(const float rgba[4][8], uint32_t out[8]) noexcept {
+  vf8 v[4];
+  for (int c = 0; c < 4; ++c) std::memcpy(&v[c], rgba[c], sizeof v[c]);
+  const vu8 packed = packSrgba8x8(v);
+  std::memcpy(out, &packed, sizeof packed);
 }
 
 }  // namespace cavern::raster
