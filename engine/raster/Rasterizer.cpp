@@ -93,7 +93,8 @@ struct Segment {
 // One set-up + binning job: its triangles' records, binned by tile (counting sort).
 struct Chunk {
   std::vector<Segment> segments;
-  std::vector<TriangleRecord> records;
+  std::vector<TriangleRecord> records;  // slots; [0, recordCount) hold this render's records
+  uint32_t recordCount = 0;
   std::vector<uint32_t> pairTile, pairRecord;  // (tile, record) before sorting
   std::vector<uint32_t> tileStart;             // tileCount + 1 offsets into tileRecords
   std::vector<uint32_t> tileRecords;
@@ -299,70 +300,86 @@ void ViewWork::transform(uint32_t index) noexcept {
 
 namespace {
 
-// Sets up one triangle of a draw into records (several for a clipped polygon).
+// Sets up a draw's triangles into a chunk's records (several for a clipped polygon). The cheap
+// rejections (outside, clipped, zero area, back face) run in one tight loop; survivors are set
+// up in place in the chunk's record slots, which keep their storage between renders (a record
+// is written whole by set-up, never cleared first).
 class TriangleSetup {
 public:
   TriangleSetup(const ViewConstants& view, const DrawItem& draw, const DrawState& state, uint32_t drawIndex,
-                const TransformedVertex* vertices, std::vector<TriangleRecord>& records, Stats& stats) noexcept
-      : mView(view), mDraw(draw), mState(state), mDrawIndex(drawIndex), mVertices(vertices), mRecords(records),
-        mStats(stats), mCoverage(view.mode == ShadingMode::CoverageCount),
+                const TransformedVertex* vertices, Chunk& chunk) noexcept
+      : mView(view), mDraw(draw), mState(state), mDrawIndex(drawIndex), mVertices(vertices), mChunk(chunk),
+        mStats(chunk.stats), mCoverage(view.mode == ShadingMode::CoverageCount),
         mSingleSided(!mCoverage && !draw.material.doubleSided), mFrontSign(frontScreenSign(draw.mirrored)),
         mPerTriangleLight(!mCoverage && state.shading != ShadingModel::Phong) {}
 
-  void triangle(uint32_t index) {
-    const uint32_t* idx = mDraw.indices + 3 * size_t(index);
-    const TransformedVertex& a = mVertices[idx[0]];
-    const TransformedVertex& b = mVertices[idx[1]];
-    const TransformedVertex& c = mVertices[idx[2]];
-    if (a.outcode & b.outcode & c.outcode & OUT_REJECT_MASK) {
-      ++mStats.trianglesOutside;
-      return;
-    }
-    const uint32_t primitiveId = mDraw.firstPrimitiveId + index;
-    const uint32_t clipPlanes = (a.outcode | b.outcode | c.outcode) & OUT_CLIP_MASK;
-    if (!clipPlanes) {
+  // Triangles [first, first + count) of the draw.
+  void triangles(uint32_t first, uint32_t count) {
+    uint64_t outside = 0, degenerate = 0, backfacing = 0;
+    const uint32_t* idx = mDraw.indices + 3 * size_t(first);
+    for (uint32_t index = first; index < first + count; ++index, idx += 3) {
+      const TransformedVertex& a = mVertices[idx[0]];
+      const TransformedVertex& b = mVertices[idx[1]];
+      const TransformedVertex& c = mVertices[idx[2]];
+      if (a.outcode & b.outcode & c.outcode & OUT_REJECT_MASK) {
+        ++outside;
+        continue;
+      }
+      const uint32_t clipPlanes = (a.outcode | b.outcode | c.outcode) & OUT_CLIP_MASK;
+      if (clipPlanes) {
+        clipped(index, a, b, c, clipPlanes);
+        continue;
+      }
       // Facing and zero area from the snapped positions first: back faces (half the triangles
       // of a closed mesh) are dropped before anything else is gathered.
       const int64_t area = (int64_t(b.sx) - a.sx) * (int64_t(c.sy) - a.sy) - (int64_t(c.sx) - a.sx) * (int64_t(b.sy) - a.sy);
       if (area == 0) {
-        ++mStats.trianglesDegenerate;
-        return;
+        ++degenerate;
+        continue;
       }
-      if (mSingleSided && (area > 0 ? 1 : -1) != mFrontSign) {
-        ++mStats.trianglesBackfacing;
-        return;
+      const int screenSign = area > 0 ? 1 : -1;
+      if (mSingleSided && screenSign != mFrontSign) {
+        ++backfacing;
+        continue;
       }
-      const TransformedVertex* in[3] = {&a, &b, &c};
-      SetupVertex sv[3];
-      for (int i = 0; i < 3; ++i)
-        sv[i] = SetupVertex{in[i]->sx, in[i]->sy, in[i]->px, in[i]->py, in[i]->invW, in[i]->depth, in[i]->varyings};
-      float va[3][VARYING_COUNT];
-      if (mState.flatNormals) {
-        // The varyings read in place, but for the face normal.
-        for (int i = 0; i < 3; ++i) {
-          for (int m = 0; m < VARYING_COUNT; ++m) va[i][m] = in[i]->varyings[m];
-          sv[i].varyings = va[i];
-        }
-        flatNormal(a, b, c, va);
-      }
-      // Facing from the snapped area, like the coverage itself.
-      TriangleRecord& t = next();
-      int screenSign = 0;
-      const SetupResult r = setupTriangle(sv[0], sv[1], sv[2], mSingleSided ? mFrontSign : 0, mView, screenSign, t);
-      if (r != SetupResult::Ok) {
-        mRecords.pop_back();
-        if (r == SetupResult::WrongFacing) ++mStats.trianglesBackfacing;
-        if (r == SetupResult::Degenerate) ++mStats.trianglesDegenerate;
-        return;
-      }
-      finishRecord(t, primitiveId, screenSign != mFrontSign);
-      ++mStats.trianglesRasterized;
-      return;
+      unclipped(index, a, b, c, area, screenSign);
     }
+    mStats.trianglesOutside += outside;
+    mStats.trianglesDegenerate += degenerate;
+    mStats.trianglesBackfacing += backfacing;
+  }
 
-    // Part of the triangle is outside the near plane or the guard band: its facing comes from
-    // the homogeneous orientation (projected areas mean nothing across w = 0), and every piece
-    // of the clipped polygon must keep it (a piece flipped by snapping is a sliver: dropped).
+private:
+  // Facing and area accepted; the record is kept when some sample is in its bounding box.
+  void unclipped(uint32_t index, const TransformedVertex& a, const TransformedVertex& b, const TransformedVertex& c,
+                 int64_t area, int screenSign) {
+    TriangleRecord& t = slot();
+    SetupResult r;
+    if (mState.flatNormals) {
+      // The varyings as transformed, but for the face normal.
+      const TransformedVertex* in[3] = {&a, &b, &c};
+      float va[3][VARYING_COUNT];
+      SetupVertex sv[3];
+      for (int i = 0; i < 3; ++i) {
+        for (int m = 0; m < VARYING_COUNT; ++m) va[i][m] = in[i]->varyings[m];
+        sv[i] = SetupVertex{in[i]->sx, in[i]->sy, in[i]->px, in[i]->py, in[i]->invW, in[i]->depth, va[i]};
+      }
+      flatNormal(a, b, c, va);
+      int found = 0;
+      r = setupTriangle(sv[0], sv[1], sv[2], 0, mView, found, t);
+    } else {
+      r = setupTransformedTriangle(a, b, c, area, mView, t);
+    }
+    if (r != SetupResult::Ok) return;  // NoSamples
+    finishRecord(t, mDraw.firstPrimitiveId + index, screenSign != mFrontSign);
+    ++mStats.trianglesRasterized;
+  }
+
+  // Part of the triangle is outside the near plane or the guard band: its facing comes from
+  // the homogeneous orientation (projected areas mean nothing across w = 0), and every piece
+  // of the clipped polygon must keep it (a piece flipped by snapping is a sliver: dropped).
+  [[gnu::noinline]] void clipped(uint32_t index, const TransformedVertex& a, const TransformedVertex& b,
+                                 const TransformedVertex& c, uint32_t clipPlanes) {
     ++mStats.trianglesClipped;
     const double orientation = homogeneousOrientation(a.clip, b.clip, c.clip);
     if (orientation == 0.0 || !std::isfinite(orientation)) {
@@ -395,13 +412,13 @@ public:
         ++mStats.trianglesDegenerate;
         return;
       }
+    const uint32_t primitiveId = mDraw.firstPrimitiveId + index;
     bool any = false, anyDegenerate = false;
     for (int i = 1; i + 1 < count; ++i) {
-      TriangleRecord& t = next();
+      TriangleRecord& t = slot();
       int found = 0;
       const SetupResult r = setupTriangle(sv[0], sv[i], sv[i + 1], screenSign, mView, found, t);
       if (r != SetupResult::Ok) {
-        mRecords.pop_back();
         anyDegenerate |= r != SetupResult::NoSamples;
         continue;
       }
@@ -414,17 +431,21 @@ public:
       ++mStats.trianglesDegenerate;
   }
 
-private:
-  TriangleRecord& next() {
-    mRecords.emplace_back();
-    return mRecords.back();
+  // The next record slot (kept only by finishRecord).
+  TriangleRecord& slot() {
+    if (mChunk.recordCount == mChunk.records.size()) mChunk.records.emplace_back();
+    return mChunk.records[mChunk.recordCount];
   }
 
   void finishRecord(TriangleRecord& t, uint32_t primitiveId, bool backFacing) noexcept {
     t.primitiveId = primitiveId;
     t.draw = mDrawIndex;
     t.backFacing = backFacing;
-    if (mPerTriangleLight) lightTriangle(mState, t);
+    if (mPerTriangleLight)
+      lightTriangle(mState, t);
+    else
+      t.colour[0] = t.colour[1] = t.colour[2] = Vec4f(0.0f);  // unread; not left from an earlier record
+    ++mChunk.recordCount;
   }
 
   Vec3f faceNormal(const TransformedVertex& a, const TransformedVertex& b, const TransformedVertex& c) const noexcept {
@@ -449,7 +470,7 @@ private:
   const DrawState& mState;
   uint32_t mDrawIndex;
   const TransformedVertex* mVertices;
-  std::vector<TriangleRecord>& mRecords;
+  Chunk& mChunk;
   Stats& mStats;
   bool mCoverage, mSingleSided;
   int mFrontSign;
@@ -485,7 +506,7 @@ void binRecord(const TriangleRecord& t, const ViewConstants& view, int tilesX, E
 void ViewWork::setup(uint32_t index) noexcept {
   Chunk& c = chunks[index];
   c.stats = Stats{};
-  c.records.clear();
+  c.recordCount = 0;
   c.pairTile.clear();
   c.pairRecord.clear();
   const size_t tileCount = size_t(tilesX) * size_t(tilesY);
@@ -493,10 +514,10 @@ void ViewWork::setup(uint32_t index) noexcept {
     for (const Segment& s : c.segments) {
       if (invalid[s.draw]) continue;
       const DrawItem& d = job.draws[order[s.draw]];
-      TriangleSetup ts(constants, d, states[s.draw], s.draw, vertices.data() + vertexOffset[s.draw], c.records, c.stats);
-      for (uint32_t i = s.first; i < s.first + s.count; ++i) ts.triangle(i);
+      TriangleSetup ts(constants, d, states[s.draw], s.draw, vertices.data() + vertexOffset[s.draw], c);
+      ts.triangles(s.first, s.count);
     }
-    for (uint32_t r = 0; r < c.records.size(); ++r)
+    for (uint32_t r = 0; r < c.recordCount; ++r)
       binRecord(c.records[r], constants, tilesX, [&](uint32_t tile) {
         c.pairTile.push_back(tile);
         c.pairRecord.push_back(r);
@@ -511,8 +532,8 @@ void ViewWork::setup(uint32_t index) noexcept {
     for (size_t p = 0; p < cursor.size(); ++p) c.tileRecords[fill[cursor[p]]++] = c.pairRecord[p];
   } catch (...) {
     // Out of memory while binning: this chunk draws nothing (counted as degenerate).
-    c.stats.trianglesDegenerate += c.records.size();
-    c.records.clear();
+    c.stats.trianglesDegenerate += c.recordCount;
+    c.recordCount = 0;
     c.tileStart.assign(tileCount + 1, 0);
     c.tileRecords.clear();
   }

@@ -2,6 +2,7 @@
 #include "Setup.h"
 
 #include <cmath>
+#include <cstring>
 
 namespace cavern::raster {
 
@@ -10,9 +11,10 @@ namespace {
 constexpr int64_t ONE = SUBPIXEL_ONE;
 constexpr int64_t HALF = SUBPIXEL_ONE / 2;
 
-// floor(a / b) and ceil(a / b) for b > 0 and any sign of a.
-int64_t floorDiv(int64_t a, int64_t b) noexcept { return a >= 0 ? a / b : -((-a + b - 1) / b); }
-int64_t ceilDiv(int64_t a, int64_t b) noexcept { return -floorDiv(-a, b); }
+// floor(a / ONE) and ceil(a / ONE) for any sign of a (ONE is a power of two; >> of a negative
+// value is arithmetic in C++20).
+int64_t floorDivOne(int64_t a) noexcept { return a >> SUBPIXEL_BITS; }
+int64_t ceilDivOne(int64_t a) noexcept { return -((-a) >> SUBPIXEL_BITS); }
 
 int clampInt(int64_t v, int lo, int hi) noexcept { return int(v < lo ? lo : (v > hi ? hi : v)); }
 
@@ -35,32 +37,34 @@ bool setupVertexFromClip(const ClipVertex& v, const ViewConstants& view, float* 
   return true;
 }
 
-SetupResult setupTriangle(const SetupVertex& a, const SetupVertex& b, const SetupVertex& c,
-                          int requiredSign, const ViewConstants& view, int& screenSign,
-                          TriangleRecord& t) noexcept {
-  const SetupVertex* in[3] = {&a, &b, &c};
-  const int64_t area = (b.sx - a.sx) * (c.sy - a.sy) - (c.sx - a.sx) * (b.sy - a.sy);
-  if (area == 0) return SetupResult::Degenerate;
+namespace {
+
+// Set-up of (a, b, c) whose snapped area (nonzero) is known; V is SetupVertex or
+// TransformedVertex (the same fields: sx, sy, px, py, invW, depth, varyings).
+template <class V>
+SetupResult setupWithArea(const V& a, const V& b, const V& c, int64_t area, int requiredSign,
+                          const ViewConstants& view, int& screenSign, TriangleRecord& t) noexcept {
   const int sign = area > 0 ? 1 : -1;
   screenSign = sign;
   if (requiredSign != 0 && sign != requiredSign) return SetupResult::WrongFacing;
 
   // Rasterize with a positive area: swap vertices 1 and 2 of a negative one.
-  const SetupVertex* v[3] = {in[0], sign > 0 ? in[1] : in[2], sign > 0 ? in[2] : in[1]};
+  const V* v[3] = {&a, sign > 0 ? &b : &c, sign > 0 ? &c : &b};
 
   // Pixels with a sample (centre + offset within sampleReach) in the snapped bounding box.
   int64_t minX = v[0]->sx, maxX = v[0]->sx, minY = v[0]->sy, maxY = v[0]->sy;
   for (int i = 1; i < 3; ++i) {
-    minX = v[i]->sx < minX ? v[i]->sx : minX;
-    maxX = v[i]->sx > maxX ? v[i]->sx : maxX;
-    minY = v[i]->sy < minY ? v[i]->sy : minY;
-    maxY = v[i]->sy > maxY ? v[i]->sy : maxY;
+    const int64_t x = v[i]->sx, y = v[i]->sy;
+    minX = x < minX ? x : minX;
+    maxX = x > maxX ? x : maxX;
+    minY = y < minY ? y : minY;
+    maxY = y > maxY ? y : maxY;
   }
   const int64_t reach = view.sampleReach;
-  t.bounds.x0 = clampInt(ceilDiv(minX - HALF - reach, ONE), 0, view.width);
-  t.bounds.x1 = clampInt(floorDiv(maxX - HALF + reach, ONE) + 1, 0, view.width);
-  t.bounds.y0 = clampInt(ceilDiv(minY - HALF - reach, ONE), 0, view.height);
-  t.bounds.y1 = clampInt(floorDiv(maxY - HALF + reach, ONE) + 1, 0, view.height);
+  t.bounds.x0 = clampInt(ceilDivOne(minX - HALF - reach), 0, view.width);
+  t.bounds.x1 = clampInt(floorDivOne(maxX - HALF + reach) + 1, 0, view.width);
+  t.bounds.y0 = clampInt(ceilDivOne(minY - HALF - reach), 0, view.height);
+  t.bounds.y1 = clampInt(floorDivOne(maxY - HALF + reach) + 1, 0, view.height);
   if (t.bounds.empty()) return SetupResult::NoSamples;
   t.originX = t.bounds.x0;
   t.originY = t.bounds.y0;
@@ -68,9 +72,9 @@ SetupResult setupTriangle(const SetupVertex& a, const SetupVertex& b, const Setu
 
   const int64_t originSx = ONE * t.originX + HALF, originSy = ONE * t.originY + HALF;
   for (int k = 0; k < 3; ++k) {
-    const SetupVertex& p = *v[k];
-    const SetupVertex& q = *v[(k + 1) % 3];
-    const int64_t dx = q.sx - p.sx, dy = q.sy - p.sy;
+    const V& p = *v[k];
+    const V& q = *v[k == 2 ? 0 : k + 1];
+    const int64_t dx = int64_t(q.sx) - p.sx, dy = int64_t(q.sy) - p.sy;
     // Top-left rule in pixel coordinates (y down) with a positive area: a left edge goes up
     // (dy < 0), a top edge is horizontal going right. Other edges exclude samples on them.
     const bool topLeft = dy < 0 || (dy == 0 && dx > 0);
@@ -101,13 +105,13 @@ SetupResult setupTriangle(const SetupVertex& a, const SetupVertex& b, const Setu
   t.depth[0] = t.depth[1] = t.depth[2] = 0.0;
   float depthMin = 0, depthMax = 0;
   for (int k = 0; k < 3; ++k) {
-    const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    const int k1 = k == 2 ? 0 : k + 1, k2 = k == 0 ? 2 : k - 1;
     // lambda_k is 1 at vertex k and 0 on the opposite edge (k1, k2).
     const double lambdaAtOrigin =
         ((qx[k1] - ox) * (qy[k2] - oy) - (qx[k2] - ox) * (qy[k1] - oy)) * invArea;
     const double lambdaDx = (qy[k1] - qy[k2]) * invArea;
     const double lambdaDy = (qx[k2] - qx[k1]) * invArea;
-    const SetupVertex& p = *v[k];
+    const V& p = *v[k];
     t.q[k][0] = lambdaAtOrigin * p.invW;
     t.q[k][1] = lambdaDx * p.invW;
     t.q[k][2] = lambdaDy * p.invW;
@@ -117,11 +121,28 @@ SetupResult setupTriangle(const SetupVertex& a, const SetupVertex& b, const Setu
     const float depthF = float(p.depth);
     depthMin = k == 0 || depthF < depthMin ? depthF : depthMin;
     depthMax = k == 0 || depthF > depthMax ? depthF : depthMax;
-    for (int m = 0; m < VARYING_COUNT; ++m) t.varyings[k][m] = p.varyings[m];
+    std::memcpy(t.varyings[k], &p.varyings[0], sizeof t.varyings[k]);
   }
   t.depthMin = depthMin;
   t.depthMax = depthMax;
   return SetupResult::Ok;
+}
+
+}  // namespace
+
+SetupResult setupTriangle(const SetupVertex& a, const SetupVertex& b, const SetupVertex& c,
+                          int requiredSign, const ViewConstants& view, int& screenSign,
+                          TriangleRecord& t) noexcept {
+  const int64_t area = (b.sx - a.sx) * (c.sy - a.sy) - (c.sx - a.sx) * (b.sy - a.sy);
+  if (area == 0) return SetupResult::Degenerate;
+  return setupWithArea(a, b, c, area, requiredSign, view, screenSign, t);
+}
+
+SetupResult setupTransformedTriangle(const TransformedVertex& a, const TransformedVertex& b,
+                                     const TransformedVertex& c, int64_t area, const ViewConstants& view,
+                                     TriangleRecord& t) noexcept {
+  int screenSign = 0;
+  return setupWithArea(a, b, c, area, 0, view, screenSign, t);
 }
 
 namespace {

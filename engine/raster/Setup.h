@@ -75,6 +75,13 @@ SetupResult setupTriangle(const SetupVertex& a, const SetupVertex& b, const Setu
                           int requiredSign, const ViewConstants& view, int& screenSign,
                           TriangleRecord& out) noexcept;
 
+// setupTriangle for an unclipped triangle straight from the transform stage (every vertex inside
+// every clip plane), whose snapped area (nonzero) the caller has computed and accepted: the
+// same record, without copying the vertices. Returns Ok or NoSamples.
+SetupResult setupTransformedTriangle(const TransformedVertex& a, const TransformedVertex& b,
+                                     const TransformedVertex& c, int64_t area, const ViewConstants& view,
+                                     TriangleRecord& out) noexcept;
+
 // Per-triangle lighting of the Flat and Gouraud models (needs varyings and backFacing set).
 void lightTriangle(const DrawState& draw, TriangleRecord& t) noexcept;
 
