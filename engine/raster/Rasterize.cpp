@@ -41,6 +41,12 @@ struct TriangleInTile {
   float zTile, zTileDy;        // depth likewise
   // Texture derivative constants: N = sum q_k u_k is linear, du/dx = (dN/dx - u dD/dx) / D.
   float nuDx = 0, nuDy = 0, nvDx = 0, nvDy = 0, dDx = 0, dDy = 0;
+  // The shading constants splat to eight lanes (set by prepareTriangleInTile when shading):
+  // q planes, and per vertex the varyings (those the draw uses) and colours (Gouraud, Flat).
+  vf8 qTile8[3], qDx8[3], qDy8[3];
+  vf8 varying8[3][VARYING_COUNT];
+  vf8 colour8[3][4];
+  const LightVectors8* lights = nullptr;  // splatLights(d.shade)
 };
 
 // Coverage of the eight pixels (bx .. bx+7, y) by sample s, from 64-bit edge values at (bx, y).
@@ -73,21 +79,20 @@ struct Shaded {
 };
 
 // fx, fy: tile-local pixel coordinates of the lanes (pixel centres relative to the tile's first).
-void shadeLanes(const TriangleInTile& c, vf8 fx, vf8 fy, uint32_t active, Shaded& out) noexcept {
+// Inlined into its callers: their Shaded stays in registers unless the surface is written.
+__attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, vf8 fx, vf8 fy, uint32_t active,
+                                                     Shaded& out) noexcept {
   const TriangleRecord& t = *c.t;
   const DrawState& d = *c.d;
   vf8 q[3];
-  for (int k = 0; k < 3; ++k)
-    q[k] = simd::vmax(splat(c.qTile[k]) + fx * splat(c.qDx[k]) + fy * splat(c.qTileDy[k]), splat(0.0f));
+  for (int k = 0; k < 3; ++k) q[k] = simd::vmax(c.qTile8[k] + fx * c.qDx8[k] + fy * c.qDy8[k], splat(0.0f));
   vf8 sum = q[0] + q[1] + q[2];
   const vi8 degenerate = !(sum > splat(0.0f));
   for (int k = 0; k < 3; ++k) q[k] = simd::select(degenerate, splat(1.0f), q[k]);
   sum = simd::select(degenerate, splat(3.0f), sum);
   const vf8 inv = splat(1.0f) / sum;
   const vf8 b[3] = {q[0] * inv, q[1] * inv, q[2] * inv};
-  auto varying = [&](int m) {
-    return b[0] * splat(t.varyings[0][m]) + b[1] * splat(t.varyings[1][m]) + b[2] * splat(t.varyings[2][m]);
-  };
+  auto varying = [&](int m) { return b[0] * c.varying8[0][m] + b[1] * c.varying8[1][m] + b[2] * c.varying8[2][m]; };
   const bool needGeometry = (c.phong && !d.shade.unlit) || c.view->writeSurface;
   if (needGeometry) {
     for (int i = 0; i < 3; ++i) out.position[i] = varying(VARYING_EYE_POSITION + i);
@@ -139,13 +144,12 @@ void shadeLanes(const TriangleInTile& c, vf8 fx, vf8 fy, uint32_t active, Shaded
   } else if (c.phong) {
     const Vec4f& f = d.shade.baseColour;
     const vf8 base[4] = {splat(f.r) * texel[0], splat(f.g) * texel[1], splat(f.b) * texel[2], splat(f.a) * texel[3]};
-    lightSurface8(d.shade, base, out.position, out.normal, out.rgba);
+    lightSurface8(d.shade, *c.lights, base, out.position, out.normal, out.rgba);
   } else if (c.flatColour) {
-    for (int i = 0; i < 4; ++i) out.rgba[i] = splat(t.colour[0][i]) * texel[i];
+    for (int i = 0; i < 4; ++i) out.rgba[i] = c.colour8[0][i] * texel[i];
   } else {
     for (int i = 0; i < 4; ++i)
-      out.rgba[i] = (b[0] * splat(t.colour[0][i]) + b[1] * splat(t.colour[1][i]) + b[2] * splat(t.colour[2][i])) *
-                    texel[i];
+      out.rgba[i] = (b[0] * c.colour8[0][i] + b[1] * c.colour8[1][i] + b[2] * c.colour8[2][i]) * texel[i];
   }
 }
 
@@ -241,8 +245,9 @@ template <int S>
 // shading false: only what coverage and the depth test need (the deferred raster pass; the
 // shading constants are prepared again when the tile's visible pixels are shaded).
 void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const TileContext& tile, TriangleInTile& c,
-                           bool shading = true) noexcept {
+                           const LightVectors8* lights, bool shading = true) noexcept {
   const ViewConstants& view = *tile.view;
+  c.lights = lights;
   c.t = &t;
   c.d = &d;
   c.view = &view;
@@ -268,6 +273,20 @@ void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const Ti
     c.qDx[k] = float(t.q[k][1]);
     c.qTile[k] = float(t.q[k][0] + t.q[k][1] * tx + t.q[k][2] * ty);
     c.qTileDy[k] = float(t.q[k][2]);
+    c.qTile8[k] = splat(c.qTile[k]);
+    c.qDx8[k] = splat(c.qDx[k]);
+    c.qDy8[k] = splat(c.qTileDy[k]);
+  }
+  // Only the varyings and colours shadeLanes reads.
+  const bool geometry = (c.phong && !d.shade.unlit) || view.writeSurface;
+  const bool uv = c.textured || view.writeSurface;
+  for (int k = 0; k < 3; ++k) {
+    if (geometry)
+      for (int m = VARYING_EYE_POSITION; m < VARYING_EYE_NORMAL + 3; ++m) c.varying8[k][m] = splat(t.varyings[k][m]);
+    if (uv)
+      for (int m = VARYING_UV; m < VARYING_UV + 2; ++m) c.varying8[k][m] = splat(t.varyings[k][m]);
+    if (!c.phong && !d.shade.unlit && (k == 0 || !c.flatColour))
+      for (int i = 0; i < 4; ++i) c.colour8[k][i] = splat(t.colour[k][i]);
   }
   if (c.textured) {
     c.nuDx = c.nuDy = c.nvDx = c.nvDy = c.dDx = c.dDy = 0.0f;
@@ -293,7 +312,9 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
   TileBuffers& buf = *tile.buffers;
 
   TriangleInTile c;
-  prepareTriangleInTile<S>(t, d, tile, c, !Deferred);
+  LightVectors8 lights;
+  if constexpr (!Deferred) splatLights(d.shade, lights);
+  prepareTriangleInTile<S>(t, d, tile, c, Deferred ? nullptr : &lights, !Deferred);
   int64_t reachTerm[3];
   for (int k = 0; k < 3; ++k)
     reachTerm[k] = (absI(t.edgeSubA[k]) + absI(t.edgeSubB[k])) * int64_t(view.sampleReach);
@@ -621,12 +642,19 @@ void resolveVisibility(TileContext& tile) noexcept {
         pixels[fill[v[j]]++] = uint16_t(li + size_t(j));
       }
     }
+  LightVectors8 lights;
+  const DrawState* lightsOf = nullptr;  // the draw `lights` were splat for
   for (size_t k = 0; k < n; ++k) {
     const uint32_t first = buf.visStart[k], last = buf.visStart[k + 1];
     if (first == last) continue;
     const TriangleRecord& t = *buf.visTriangles[k];
+    const DrawState& d = *buf.visStates[k];
+    if (&d != lightsOf) {
+      splatLights(d.shade, lights);
+      lightsOf = &d;
+    }
     TriangleInTile c;
-    prepareTriangleInTile<1>(t, *buf.visStates[k], tile, c);
+    prepareTriangleInTile<1>(t, d, tile, c, &lights);
     for (uint32_t i = first; i < last; i += simd::LANES)
       shadeVisible(c, pixels + i, last - i < uint32_t(simd::LANES) ? int(last - i) : simd::LANES, tile);
   }
