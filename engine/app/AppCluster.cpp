@@ -122,7 +122,48 @@ void AppCluster::agree(FrameAgreement& a) {
 
 void AppCluster::swapBarrier(uint64_t frame) { mBarrierMs = mNode->swapBarrier(static_cast<int64_t>(frame)); }
 
-void AppCluster::frameDone(const FrameRecord& rec) {
+uint64_t sceneDigest(const Scene& scene) noexcept {
+  uint64_t h = 1469598103934665603ull;  // FNV-1a, 64 bits
+  auto add = [&h](const void* p, std::size_t n) {
+    const auto* b = static_cast<const uint8_t*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  };
+  auto addValue = [&add](const auto& v) { add(&v, sizeof v); };
+  addValue(scene.instances.size());
+  for (const Instance& in : scene.instances) {
+    addValue(in.mesh);
+    add(&in.roomFromModel[0][0], sizeof(double) * 16);
+  }
+  addValue(scene.meshes.size());
+  for (const Mesh& m : scene.meshes) {
+    addValue(m.positions.size());
+    addValue(m.indices.size());
+    addValue(m.material);
+  }
+  addValue(scene.materials.size());
+  for (const SceneMaterial& m : scene.materials) {
+    add(&m.baseColour[0], sizeof(float) * 4);
+    addValue(m.baseColourTexture);
+    addValue(m.specular);
+    addValue(m.shininess);
+    const uint8_t flags = static_cast<uint8_t>(m.doubleSided | (m.unlit << 1));
+    addValue(flags);
+  }
+  return h;
+}
+
+void AppCluster::shareFromRoot(uint64_t frame, std::vector<uint8_t>& bytes) {
+  ClusterFrameState s;
+  s.frame = static_cast<int64_t>(frame);
+  if (mNode->root()) s.payloadBytes = static_cast<uint32_t>(bytes.size());
+  mSyncMs += mNode->sync->broadcast(s, &bytes);
+  if (s.payloadBytes == 0) bytes.clear();
+  if (s.frame != static_cast<int64_t>(frame))
+    mNode->mpi->abort("shared application data of frame " + std::to_string(s.frame) + " arrived at frame " +
+                      std::to_string(frame) + " (every rank's update must call shareFromRoot equally often)");
+}
+
+void AppCluster::frameDone(const FrameRecord& rec, uint64_t digest) {
   RankFrameStats st;
   st.frame = static_cast<int64_t>(rec.index);
   st.renderMs = rec.renderMs;
@@ -133,7 +174,16 @@ void AppCluster::frameDone(const FrameRecord& rec) {
   st.viewsSkipped = rec.viewsCleared + rec.viewsCopied;
   st.level = rec.level;
   st.reused = rec.reused ? 1 : 0;
+  st.sceneDigest = digest;
   mLog.gather(*mNode, st);
+  if (mNode->root()) {
+    const std::vector<RankFrameStats>& all = mLog.frame(mLog.frames() - 1);
+    for (std::size_t r = 1; r < all.size(); ++r)
+      if (all[r].sceneDigest != all[0].sceneDigest)
+        mNode->mpi->abort(mNode->mpi->describeRank(static_cast<int>(r)) + " rendered frame " + std::to_string(rec.index) +
+                          " with a scene that differs from rank 0's: the application edited it from something "
+                          "other than AppFrame's inputs (pass such data through AppFrame::shareFromRoot)");
+  }
   mBarrierMs = 0.0;
 }
 

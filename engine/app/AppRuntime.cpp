@@ -373,6 +373,7 @@ int runApplication(Application& app, AppOptions o) {
     }
   };
   bool stop = false;
+  uint64_t digest = 0;  // of the scene as applied (on a cluster, compared across ranks every frame)
   std::vector<Key> handledKeys;  // the keys handleKeys saw after the previous frame (rank 0's, on a cluster)
   for (uint64_t k = 0;; ++k) {
     bool go = !stop && (o.frames < 0 || k < static_cast<uint64_t>(o.frames));
@@ -453,6 +454,8 @@ int runApplication(Application& app, AppOptions o) {
     f.wand = wand;
     f.navigation = nav;
     f.scene = &scene;
+    f.clusterRoot = root;
+    if (cluster) f.shareFromRoot = [&cluster, k](std::vector<uint8_t>& bytes) { cluster->shareFromRoot(k, bytes); };
     app.update(f, edits);
     if (wand.present) {
       const double length = wand.hit ? wand.hit->distance : 3.0;
@@ -462,6 +465,7 @@ int runApplication(Application& app, AppOptions o) {
       edits.setTransform(rayHandle, glm::inverse(nav.roomFromScene()) * roomFromRay);
     }
     const SceneEdits::Applied applied = edits.apply(scene, nav.roomFromScene());
+    if (applied.any || k == 0) digest = cluster ? sceneDigest(scene) : 0;
     if (applied.any) {
       SceneChange change;
       change.materials = applied.materials;
@@ -473,7 +477,7 @@ int runApplication(Application& app, AppOptions o) {
     if (root) navCsv << navigationRow(k, nav) << "\n";
 
     const FrameRecord& r = scheduler.runFrame();
-    if (cluster) cluster->frameDone(r);
+    if (cluster) cluster->frameDone(r, digest);
     const PresentInput polled = presenter->poll();  // keeps every rank's windows responsive
     if (!o.script) input = polled;
     lastPoll = clock.now();

@@ -1,6 +1,8 @@
 # tests/mpi/: cluster tests run through mpirun (label mpi, RUN_SERIAL: they oversubscribe the cores).
 add_executable(cluster_sync_check cluster_sync_check.cpp)
 target_link_libraries(cluster_sync_check PRIVATE cavern_cluster cavern_options)
+add_executable(cluster_app_check cluster_app_check.cpp)
+target_link_libraries(cluster_app_check PRIVATE cavern_app cavern_options)
 
 # Open MPI as root needs --allow-run-as-root; above 2 ranks on 2 cores, --oversubscribe. Shared
 # memory and loopback only (no network probing on CI machines).
@@ -64,3 +66,12 @@ add_test(NAME mpi_run_window_split_refused COMMAND ${CAVERN_MPIRUN} -np 2 $<TARG
          --out ${CMAKE_CURRENT_BINARY_DIR}/run_split_work)
 set_tests_properties(mpi_run_window_split_refused PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 120
   PASS_REGULAR_EXPRESSION "cave4_windows.json:[0-9]+: /outputs/windows/4: window \"console\" shows walls on different ranks")
+# Application data only rank 0 knows: shared through AppFrame::shareFromRoot the walls agree; not
+# shared, rank 0 finds the scenes differ and ends the job naming the rank.
+add_test(NAME mpi_app_shared_data COMMAND ${CAVERN_MPIRUN} -np 3 $<TARGET_FILE:cluster_app_check>
+         ${PROJECT_SOURCE_DIR}/display_configs/cave4.json ${CMAKE_CURRENT_BINARY_DIR}/app_shared_work)
+set_tests_properties(mpi_app_shared_data PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 120)
+add_test(NAME mpi_app_divergence_named COMMAND ${CAVERN_MPIRUN} -np 3 $<TARGET_FILE:cluster_app_check>
+         ${PROJECT_SOURCE_DIR}/display_configs/cave4.json ${CMAKE_CURRENT_BINARY_DIR}/app_diverge_work --diverge)
+set_tests_properties(mpi_app_divergence_named PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "rank [12] \\(host [^)]+\\) rendered frame 1 with a scene that differs from rank 0's")

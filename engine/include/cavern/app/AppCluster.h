@@ -17,6 +17,10 @@ namespace cavern {
 void packNavigation(const NavigationTransform& nav, double out[8]) noexcept;
 NavigationTransform unpackNavigation(const double in[8], const NavigationTransform& like) noexcept;
 
+// A hash of what a scene renders: its instances (mesh, roomFromModel bits), meshes (sizes,
+// material) and materials (factors, flags). Equal scenes give equal digests on every node.
+uint64_t sceneDigest(const Scene& scene) noexcept;
+
 // Every rank runs the same application on the same inputs, so their scene edits agree without
 // sending the scene: rank 0 owns the devices (tracker, wand, keyboard and mouse, SpaceMouse), the
 // navigation and the frame clock, and sends what it read; the other ranks replay it.
@@ -35,8 +39,11 @@ public:
   void agree(FrameAgreement& a);
   // Before every present: the swap barrier (remembered for the frame's figures).
   void swapBarrier(uint64_t frame);
-  // After each frame: this rank's figures to rank 0.
-  void frameDone(const FrameRecord& record);
+  // AppFrame::shareFromRoot: rank 0's bytes to every rank.
+  void shareFromRoot(uint64_t frame, std::vector<uint8_t>& bytes);
+  // After each frame: this rank's figures, with the digest of the scene it rendered, to rank 0,
+  // which ends the job (naming the rank and frame) when a rank's scene is not rank 0's.
+  void frameDone(const FrameRecord& record, uint64_t sceneDigest);
 
   ClusterNode& node() noexcept { return *mNode; }
   const ClusterStatsLog& log() const noexcept { return mLog; }

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <vector>
 #include <optional>
 
 #include "cavern/app/SceneEdits.h"
@@ -48,6 +50,14 @@ struct AppFrame {
   WandState wand;
   NavigationTransform navigation;       // room from scene, after this frame's navigation step
   const Scene* scene = nullptr;         // as last rendered (read only)
+  // On a cluster every rank runs update on rank 0's inputs (everything above is rank 0's), so an
+  // application whose edits follow from them needs nothing more. What only rank 0 can know (a file
+  // or socket it reads, a clock, a random seed) goes through here: rank 0's bytes replace every
+  // other rank's. Every rank's update must call it equally often (it is a collective). Without a
+  // cluster it leaves the bytes as they are. Rank 0 checks after every frame that all ranks'
+  // scenes agree, and ends the job naming the first rank whose scene does not.
+  std::function<void(std::vector<uint8_t>& bytes)> shareFromRoot;
+  bool clusterRoot = true;              // false on cluster ranks other than 0
 };
 
 class Application {

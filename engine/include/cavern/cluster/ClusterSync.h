@@ -43,6 +43,7 @@ struct RankFrameStats {
   int32_t viewsSkipped = 0;    // views it cleared without rasterizing (nothing in the frustum)
   int32_t level = 0;           // the quality level it rendered at (every rank: rank 0's)
   int32_t reused = 0;          // 1: it re-presented the previous frame (nothing changed)
+  uint64_t sceneDigest = 0;    // a hash of the scene it rendered (instances, meshes, materials)
 };
 
 class ClusterSync {
