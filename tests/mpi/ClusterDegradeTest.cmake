@@ -3,16 +3,9 @@
 # level columns must equal rank 0's on every frame, for `cavern run` (real-time clock) and
 # `cavern replay --degrade` (frame clock).
 #   -DCAVERN=... -DMPIRUN="mpirun;--allow-run-as-root;..." -DWORK=dir
+include(${CMAKE_CURRENT_LIST_DIR}/ClusterTestSupport.cmake)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
-
-# (through a function: its arguments split MPIRUN's escaped list into words)
-function(run_or_fail what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(rc)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-endfunction()
 
 function(check what dir)
   file(STRINGS ${dir}/frames.csv lines)
