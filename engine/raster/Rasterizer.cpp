@@ -501,6 +501,17 @@ void binRecord(const TriangleRecord& t, const ViewConstants& view, int tilesX, E
     }
 }
 
+// A view's records (megabytes, written by set-up before any tile starts) are long gone from the
+// caches when a tile reads them, a sparse subset in increasing order that the hardware
+// prefetcher cannot follow: each tile asks for its next few records while rasterizing one.
+constexpr uint32_t PREFETCH_RECORDS = 4;
+
+void prefetchRecord(const TriangleRecord& t) noexcept {
+  static_assert(alignof(TriangleRecord) == 64 && sizeof(TriangleRecord) % 64 == 0);
+  const char* p = reinterpret_cast<const char*>(&t);
+  for (size_t line = 0; line < sizeof(TriangleRecord); line += 64) __builtin_prefetch(p + line);
+}
+
 }  // namespace
 
 void ViewWork::setup(uint32_t index) noexcept {
@@ -563,7 +574,10 @@ void ViewWork::tile(uint32_t index) noexcept {
   tc.surface = job.target->surface.empty() ? nullptr : job.target->surface.data();
   for (uint32_t k = 0; k < chunkCount; ++k) {
     const Chunk& c = chunks[k];
-    for (uint32_t i = c.tileStart[index]; i < c.tileStart[index + 1]; ++i) {
+    const uint32_t begin = c.tileStart[index], end = c.tileStart[index + 1];
+    for (uint32_t i = begin; i < end && i < begin + PREFETCH_RECORDS; ++i) prefetchRecord(c.records[c.tileRecords[i]]);
+    for (uint32_t i = begin; i < end; ++i) {
+      if (i + PREFETCH_RECORDS < end) prefetchRecord(c.records[c.tileRecords[i + PREFETCH_RECORDS]]);
       const TriangleRecord& t = c.records[c.tileRecords[i]];
       rasterizeInTile(t, states[t.draw], tc);
     }

@@ -13,7 +13,8 @@ inline constexpr double SNAP_LIMIT_PX = 4.0 * GUARD_BAND_PX;
 // A set-up triangle, as binned: everything the tiles need, shared by every tile it touches.
 // Edge k runs from vertex k to k+1 (reordered so the snapped area is positive in pixel
 // coordinates, y down); E_k >= 0 at a sample means inside (the top-left bias is folded in).
-struct TriangleRecord {
+// Cache-line aligned: the tiles prefetch a record line by line (Rasterizer.cpp).
+struct alignas(64) TriangleRecord {
   PixelRect bounds;              // pixels whose centres lie in the snapped bounding box, in the viewport
   int32_t originX = 0, originY = 0;  // the pixel whose centre edge and plane values refer to
   int64_t edgeC[3] = {};         // E_k at the origin pixel centre, sub-pixel^2 units
