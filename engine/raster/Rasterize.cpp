@@ -367,10 +367,9 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
         simd::store(q, simd::select(pass[s], z[s], simd::load(q)));
       }
     if constexpr (Deferred) {
+      // The id is written with the colour, by resolveVisibility, once the nearest is known.
       uint32_t* vis = buf.vis.data() + li;
       simd::storeu(vis, simd::selectu(pass[0], vu8{0, 0, 0, 0, 0, 0, 0, 0} + visIndex, simd::loadu(vis)));
-      uint32_t* id = buf.id.data() + li;
-      simd::storeu(id, simd::selectu(pass[0], vu8{0, 0, 0, 0, 0, 0, 0, 0} + t.primitiveId, simd::loadu(id)));
       tile.fragments += uint64_t(std::popcount(anyPass));
       return;
     }
@@ -425,7 +424,6 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
       const vi8 inColumns = column < splati(r.x1 - r.x0);
       const vf8 zStep = columnF * splat(c.depthDx) + rowF * splat(float(t.depth[2]));
       const vu8 visValue = vu8{0, 0, 0, 0, 0, 0, 0, 0} + visIndex;
-      const vu8 idValue = vu8{0, 0, 0, 0, 0, 0, 0, 0} + t.primitiveId;
       for (int y = r.y0; y < r.y1; y += 2) {
         const bool second = y + 1 < r.y1;
         const vi8 valid = inColumns & (second ? splati(-1) : (rowOfLane == 0));
@@ -451,22 +449,12 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
         std::memcpy(d0, &newDepth, 16);
         if (d1) std::memcpy(d1, reinterpret_cast<const float*>(&newDepth) + 4, 16);
         uint32_t* v0 = buf.vis.data() + li;
-        uint32_t* i0 = buf.id.data() + li;
-        vu8 vis = vu8{0, 0, 0, 0, 0, 0, 0, 0}, ids = vu8{0, 0, 0, 0, 0, 0, 0, 0};
+        vu8 vis = vu8{0, 0, 0, 0, 0, 0, 0, 0};
         std::memcpy(&vis, v0, 16);
-        std::memcpy(&ids, i0, 16);
-        if (d1) {
-          std::memcpy(reinterpret_cast<uint32_t*>(&vis) + 4, v0 + TILE_SIZE, 16);
-          std::memcpy(reinterpret_cast<uint32_t*>(&ids) + 4, i0 + TILE_SIZE, 16);
-        }
+        if (d1) std::memcpy(reinterpret_cast<uint32_t*>(&vis) + 4, v0 + TILE_SIZE, 16);
         vis = simd::selectu(pass, visValue, vis);
-        ids = simd::selectu(pass, idValue, ids);
         std::memcpy(v0, &vis, 16);
-        std::memcpy(i0, &ids, 16);
-        if (d1) {
-          std::memcpy(v0 + TILE_SIZE, reinterpret_cast<const uint32_t*>(&vis) + 4, 16);
-          std::memcpy(i0 + TILE_SIZE, reinterpret_cast<const uint32_t*>(&ids) + 4, 16);
-        }
+        if (d1) std::memcpy(v0 + TILE_SIZE, reinterpret_cast<const uint32_t*>(&vis) + 4, 16);
         tile.fragments += uint64_t(std::popcount(passBits));
       }
       return;
@@ -560,25 +548,26 @@ void rasterizeInTile(const TriangleRecord& t, const DrawState& d, TileContext& t
 namespace {
 
 // Shades n (1..8) visible pixels of one deferred triangle, tile-local indices at `index` (LANES
-// readable), and writes their colour (and surface). Depth, id and the visibility buffer are
-// already final.
-void shadeVisible(const TriangleInTile& c, const uint16_t* index, int n, TileContext& tile) noexcept {
+// readable, rising), and writes their colour and id (and surface). Depth is already final.
+void shadeVisible(const TriangleInTile& c, const uint32_t* index, int n, TileContext& tile) noexcept {
   TileBuffers& buf = *tile.buffers;
-  typedef uint16_t vh8 __attribute__((vector_size(16)));
-  vh8 index16;
-  std::memcpy(&index16, index, sizeof index16);
-  const vi8 li = __builtin_convertvector(index16, vi8);
+  const vi8 li = (vi8)simd::loadu(index);
   const vf8 fx = __builtin_convertvector(li & (TILE_SIZE - 1), vf8);
   const vf8 fy = __builtin_convertvector(li >> std::countr_zero(unsigned(TILE_SIZE)), vf8);
   const uint32_t active = (1u << n) - 1u;
   Shaded sh;
   shadeLanes(c, fx, fy, active, sh);
   const vu8 packed = packSrgba8x8(sh.rgba);
+  const uint32_t id = c.t->primitiveId;
   if (n == simd::LANES && index[simd::LANES - 1] - index[0] == simd::LANES - 1) {
-    // Eight consecutive pixels (indices rise strictly): one contiguous store.
+    // Eight consecutive pixels: contiguous stores.
     simd::storeu(buf.colour.data() + index[0], packed);
+    simd::storeu(buf.id.data() + index[0], vu8{0, 0, 0, 0, 0, 0, 0, 0} + id);
   } else {
-    for (int j = 0; j < n; ++j) buf.colour[index[j]] = packed[j];
+    for (int j = 0; j < n; ++j) {
+      buf.colour[index[j]] = packed[j];
+      buf.id[index[j]] = id;
+    }
   }
   if (tile.surface)
     for (int j = 0; j < n; ++j) {
@@ -599,8 +588,10 @@ void resolveVisibility(TileContext& tile) noexcept {
   if (n == 0) return;
   // Counting sort of the tile's visible pixels by triangle, then each triangle's pixels shaded
   // eight at a time: every visible pixel exactly once, whatever the overdraw. The scans read
-  // eight pixels at a time (columns past the tile's width are never written: NO_VISIBLE); a run
-  // of eight pixels of one triangle (most of a large triangle's) is counted and listed at once.
+  // eight pixels at a time (columns past the tile's width are never written: NO_VISIBLE) and
+  // handle the lanes of one triangle together (compressStore): the cost is per triangle present
+  // in a run of eight, not per pixel. Each triangle's list has LANES slots of slack after it, so
+  // a compressStore's unspecified slots never reach the next list.
   buf.visStart.assign(n + 1, 0);
   const int w = tile.rect.x1 - tile.rect.x0, h = tile.rect.y1 - tile.rect.y0;
   const vu8 none = vu8{0, 0, 0, 0, 0, 0, 0, 0} + NO_VISIBLE;
@@ -608,44 +599,39 @@ void resolveVisibility(TileContext& tile) noexcept {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; x += simd::LANES) {
       const vu8 v = simd::loadu(buf.vis.data() + size_t(y) * TILE_SIZE + size_t(x));
-      const uint32_t used = simd::bits((vi8)(v != none));
-      if (!used) continue;
-      if (used == 0xFFu && !simd::bits((vi8)(v != (vu8{0, 0, 0, 0, 0, 0, 0, 0} + v[0])))) {
-        start[v[0]] += simd::LANES;
-        continue;
+      for (uint32_t used = simd::bits((vi8)(v != none)); used;) {
+        const uint32_t k = v[std::countr_zero(used)];
+        const uint32_t mine = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k)));
+        start[k] += uint32_t(std::popcount(mine));
+        used &= ~mine;
       }
-      for (uint32_t m = used; m; m &= m - 1) ++start[v[std::countr_zero(m)]];
     }
-  for (size_t k = 0; k < n; ++k) buf.visStart[k + 1] += buf.visStart[k];
+  for (size_t k = 0; k < n; ++k) buf.visStart[k + 1] += buf.visStart[k] + simd::LANES;
   buf.visFill.assign(buf.visStart.begin(), buf.visStart.end() - 1);
-  buf.visPixels.resize(buf.visStart[n] + simd::LANES);  // slack: shadeVisible reads eight
-  uint16_t* pixels = buf.visPixels.data();
+  buf.visPixels.resize(buf.visStart[n]);
+  uint32_t* pixels = buf.visPixels.data();
   uint32_t* fill = buf.visFill.data();
-  typedef uint16_t vh8 __attribute__((vector_size(16)));
-  const vh8 lane16 = {0, 1, 2, 3, 4, 5, 6, 7};
+  const vu8 lane = (vu8)simd::laneIndexi();
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; x += simd::LANES) {
-      const size_t li = size_t(y) * TILE_SIZE + size_t(x);
+      const uint32_t li = uint32_t(y * TILE_SIZE + x);
       uint32_t* at = buf.vis.data() + li;
       const vu8 v = simd::loadu(at);
-      const uint32_t used = simd::bits((vi8)(v != none));
+      uint32_t used = simd::bits((vi8)(v != none));
       if (!used) continue;
       simd::storeu(at, none);
-      if (used == 0xFFu && !simd::bits((vi8)(v != (vu8{0, 0, 0, 0, 0, 0, 0, 0} + v[0])))) {
-        const vh8 run = lane16 + uint16_t(li);
-        std::memcpy(pixels + fill[v[0]], &run, sizeof run);
-        fill[v[0]] += simd::LANES;
-        continue;
-      }
-      for (uint32_t m = used; m; m &= m - 1) {
-        const int j = std::countr_zero(m);
-        pixels[fill[v[j]]++] = uint16_t(li + size_t(j));
-      }
+      const vu8 index = lane + li;
+      do {
+        const uint32_t k = v[std::countr_zero(used)];
+        const uint32_t mine = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k)));
+        fill[k] += uint32_t(simd::compressStore(pixels + fill[k], index, mine));
+        used &= ~mine;
+      } while (used);
     }
   LightVectors8 lights;
   const DrawState* lightsOf = nullptr;  // the draw `lights` were splat for
   for (size_t k = 0; k < n; ++k) {
-    const uint32_t first = buf.visStart[k], last = buf.visStart[k + 1];
+    const uint32_t first = buf.visStart[k], last = buf.visFill[k];
     if (first == last) continue;
     const TriangleRecord& t = *buf.visTriangles[k];
     const DrawState& d = *buf.visStates[k];

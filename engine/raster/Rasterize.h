@@ -26,7 +26,7 @@ struct TileBuffers {
   std::vector<const TriangleRecord*> visTriangles;
   std::vector<const DrawState*> visStates;
   std::vector<uint32_t> visStart, visFill;  // resolveVisibility's counting sort
-  std::vector<uint16_t> visPixels;
+  std::vector<uint32_t> visPixels;
 
   TileBuffers();
 };

@@ -63,6 +63,37 @@ inline vi8 maskFromBits(uint32_t b) noexcept {
   return (splati(int32_t(b)) & bit) != 0;
 }
 
+// Stores the lanes of v whose bit is set in `mask` (8 bits) contiguously at out, in lane order;
+// returns how many. Writes all eight slots of out (those past the count are unspecified).
+inline int compressStore(uint32_t* out, vu8 v, uint32_t mask) noexcept {
+#if defined(__AVX2__)
+  // Per mask, the source lane of each output slot, four bits each.
+  struct Table {
+    uint32_t perm[256];
+    constexpr Table() : perm() {
+      for (uint32_t m = 0; m < 256; ++m) {
+        uint32_t p = 0;
+        int k = 0;
+        for (uint32_t j = 0; j < 8; ++j)
+          if (m >> j & 1u) p |= j << (4 * k++);
+        perm[m] = p;
+      }
+    }
+  };
+  static constexpr Table TABLE;
+  const vu8 shift = {0, 4, 8, 12, 16, 20, 24, 28};
+  const vu8 perm = ((vu8{0, 0, 0, 0, 0, 0, 0, 0} + TABLE.perm[mask]) >> shift) & 7u;
+  const vu8 packed = (vu8)__builtin_ia32_permvarsi256((vi8)v, (vi8)perm);
+  std::memcpy(out, &packed, sizeof packed);
+  return __builtin_popcount(mask);
+#else
+  int k = 0;
+  for (int j = 0; j < LANES; ++j)
+    if (mask >> j & 1u) out[k++] = v[j];
+  return k;
+#endif
+}
+
 inline vf8 sqrt(vf8 a) noexcept {
 #if defined(__AVX__)
   return __builtin_ia32_sqrtps256(a);
