@@ -302,19 +302,18 @@ void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const Ti
   }
 }
 
-// The body, specialized per sample count so its per-sample arrays live in registers. Deferred
-// (one sample, opaque draws): only depth, id and the visibility buffer are written here; the
-// tile's visible pixels are shaded once each when the tile is finished (resolveVisibility).
-template <int S, bool Deferred>
-void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& tile, const PixelRect& r,
-                      uint32_t visIndex) noexcept {
+// The shading pass (several samples, blended or alpha-tested draws, coverage counts), specialized
+// per sample count so its per-sample arrays live in registers: coverage, depth test and shading
+// of the passing pixels.
+template <int S>
+void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& tile, const PixelRect& r) noexcept {
   const ViewConstants& view = *tile.view;
   TileBuffers& buf = *tile.buffers;
 
   TriangleInTile c;
   LightVectors8 lights;
-  if constexpr (!Deferred) splatLights(d.shade, lights);
-  prepareTriangleInTile<S>(t, d, tile, c, Deferred ? nullptr : &lights, !Deferred);
+  splatLights(d.shade, lights);
+  prepareTriangleInTile<S>(t, d, tile, c, &lights);
   int64_t reachTerm[3];
   for (int k = 0; k < 3; ++k)
     reachTerm[k] = (absI(t.edgeSubA[k]) + absI(t.edgeSubB[k])) * int64_t(view.sampleReach);
@@ -366,13 +365,6 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
         float* q = buf.depth.data() + size_t(s) * TILE_PIXELS + li;
         simd::store(q, simd::select(pass[s], z[s], simd::load(q)));
       }
-    if constexpr (Deferred) {
-      // The id is written with the colour, by resolveVisibility, once the nearest is known.
-      uint32_t* vis = buf.vis.data() + li;
-      simd::storeu(vis, simd::selectu(pass[0], vu8{0, 0, 0, 0, 0, 0, 0, 0} + visIndex, simd::loadu(vis)));
-      tile.fragments += uint64_t(std::popcount(anyPass));
-      return;
-    }
     // A mostly covered row (large triangles) is shaded in place with contiguous stores; the
     // pixels of sparse rows are queued and shaded eight at a time.
     if (S == 1 && !c.blend && !c.mask && std::popcount(anyPass) > simd::LANES / 2) {
@@ -409,57 +401,6 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
     }
   };
 
-  // A deferred triangle at most four pixels wide (slivers of a detailed model: cylinder sides)
-  // takes two rows per vector, lanes 0-3 in row y and 4-7 in row y + 1: half the row steps.
-  if constexpr (Deferred && S == 1) {
-    if (t.small && r.x1 - r.x0 <= simd::LANES / 2) {
-      const vi8 column = laneI & 3, rowOfLane = laneI >> 2;
-      const vf8 columnF = __builtin_convertvector(column, vf8), rowF = __builtin_convertvector(rowOfLane, vf8);
-      vi8 step[3];
-      int64_t e[3];
-      for (int k = 0; k < 3; ++k) {
-        e[k] = t.edgeC[k] + int64_t(r.x0 - t.originX) * t.edgeA[k] + int64_t(r.y0 - t.originY) * t.edgeB[k];
-        step[k] = column * int32_t(t.edgeA[k]) + rowOfLane * int32_t(t.edgeB[k]);
-      }
-      const vi8 inColumns = column < splati(r.x1 - r.x0);
-      const vf8 zStep = columnF * splat(c.depthDx) + rowF * splat(float(t.depth[2]));
-      const vu8 visValue = vu8{0, 0, 0, 0, 0, 0, 0, 0} + visIndex;
-      for (int y = r.y0; y < r.y1; y += 2) {
-        const bool second = y + 1 < r.y1;
-        const vi8 valid = inColumns & (second ? splati(-1) : (rowOfLane == 0));
-        const vi8 e0 = splati(int32_t(e[0])) + step[0];
-        const vi8 e1 = splati(int32_t(e[1])) + step[1];
-        const vi8 e2 = splati(int32_t(e[2])) + step[2];
-        for (int k = 0; k < 3; ++k) e[k] += 2 * t.edgeB[k];
-        const vi8 cov = ((e0 | e1 | e2) >= 0) & valid;
-        if (!simd::bits(cov)) continue;
-        const size_t li = size_t(y - tile.rect.y0) * TILE_SIZE + size_t(r.x0 - tile.rect.x0);
-        const float zRow = float(t.depth[0] + t.depth[1] * double(r.x0 - t.originX) + t.depth[2] * double(y - t.originY));
-        const vf8 z = simd::vmin(simd::vmax(splat(zRow) + zStep, splat(zMin)), splat(zMax));
-        // Two rows of four: gather the halves, test, write them back.
-        float* d0 = buf.depth.data() + li;
-        float* d1 = second ? d0 + TILE_SIZE : nullptr;
-        vf8 stored = splat(INFINITY);
-        std::memcpy(&stored, d0, 16);
-        if (d1) std::memcpy(reinterpret_cast<float*>(&stored) + 4, d1, 16);
-        const vi8 pass = cov & (z > stored);
-        const uint32_t passBits = simd::bits(pass);
-        if (!passBits) continue;
-        const vf8 newDepth = simd::select(pass, z, stored);
-        std::memcpy(d0, &newDepth, 16);
-        if (d1) std::memcpy(d1, reinterpret_cast<const float*>(&newDepth) + 4, 16);
-        uint32_t* v0 = buf.vis.data() + li;
-        vu8 vis = vu8{0, 0, 0, 0, 0, 0, 0, 0};
-        std::memcpy(&vis, v0, 16);
-        if (d1) std::memcpy(reinterpret_cast<uint32_t*>(&vis) + 4, v0 + TILE_SIZE, 16);
-        vis = simd::selectu(pass, visValue, vis);
-        std::memcpy(v0, &vis, 16);
-        if (d1) std::memcpy(v0 + TILE_SIZE, reinterpret_cast<const uint32_t*>(&vis) + 4, 16);
-        tile.fragments += uint64_t(std::popcount(passBits));
-      }
-      return;
-    }
-  }
   // A small triangle at most eight pixels wide (most of a detailed model) is one lane run per
   // row across its box: no block set-up, and no row split where it straddles two blocks.
   if (t.small && r.x1 - r.x0 <= simd::LANES) {
@@ -523,6 +464,201 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
   if (queue.count) flush<S>(c, queue, tile, zMin, zMax);
 }
 
+// The deferred raster pass (one sample, opaque draws, lit): coverage and the depth test only,
+// the nearest triangle's index into the visibility buffer; the tile's visible pixels are shaded
+// once each when the tile is finished (resolveVisibility). Edge values run in 32-bit lanes
+// stepped by one add per row wherever they fit (small triangles everywhere, others per 8x8
+// block); row depths come from double, as in rasterizeSamples.
+void rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const PixelRect& r, uint32_t visIndex) noexcept {
+  const ViewConstants& view = *tile.view;
+  TileBuffers& buf = *tile.buffers;
+  float* const depth = buf.depth.data();
+  uint32_t* const vis = buf.vis.data();
+  int32_t sampleOffset[3];  // edge change from the pixel centre to the sample
+  for (int k = 0; k < 3; ++k) sampleOffset[k] = t.edgeSubA[k] * view.sampleSubX[0] + t.edgeSubB[k] * view.sampleSubY[0];
+  const float depthDx = float(t.depth[1]);
+  const vf8 depthOffset = splat(float(t.depth[1] * view.sampleX[0] + t.depth[2] * view.sampleY[0]));
+  const vf8 laneF = simd::laneIndex();
+  const vi8 laneI = simd::laneIndexi();
+  const vf8 zLane = laneF * splat(depthDx);
+  const vf8 zMin = splat(t.depthMin), zMax = splat(t.depthMax);
+  const vu8 visValue = vu8{0, 0, 0, 0, 0, 0, 0, 0} + visIndex;
+  // Lane j's edge offset j * A_k in 32 bits (wrapping arithmetic: only used where it fits).
+  vi8 laneA[3], rowB[3];
+  for (int k = 0; k < 3; ++k) {
+    laneA[k] = (vi8)((vu8)laneI * uint32_t(t.edgeA[k]));
+    rowB[k] = splati(int32_t(t.edgeB[k]));
+  }
+  uint64_t fragments = 0;
+  // Depth test of the covered lanes of one row at tile-local index li; returns the passing lanes.
+  auto depthRow = [&](size_t li, vi8 cov, float zRow) -> uint32_t {
+    const vf8 z = simd::vmin(simd::vmax(splat(zRow) + zLane + depthOffset, zMin), zMax);
+    float* at = depth + li;
+    const vf8 stored = simd::load(at);
+    const vi8 pass = cov & (z > stored);
+    const uint32_t b = simd::bits(pass);
+    if (b) {
+      simd::store(at, simd::select(pass, z, stored));
+      uint32_t* v = vis + li;
+      simd::storeu(v, simd::selectu(pass, visValue, simd::loadu(v)));
+      fragments += uint64_t(std::popcount(b));
+    }
+    return b;
+  };
+  auto edgeAt = [&](int x, int y, int k) {
+    return t.edgeC[k] + int64_t(x - t.originX) * t.edgeA[k] + int64_t(y - t.originY) * t.edgeB[k];
+  };
+
+  if (t.small && r.x1 - r.x0 <= simd::LANES / 2) {
+    // At most four pixels wide (slivers of a detailed model: cylinder sides): two rows per
+    // vector, lanes 0-3 in row y and 4-7 in row y + 1: half the row steps.
+    const vi8 column = laneI & 3, rowOfLane = laneI >> 2;
+    const vf8 columnF = __builtin_convertvector(column, vf8), rowF = __builtin_convertvector(rowOfLane, vf8);
+    vi8 ev[3], step2[3];
+    for (int k = 0; k < 3; ++k) {
+      ev[k] = splati(int32_t(edgeAt(r.x0, r.y0, k) + sampleOffset[k])) + column * int32_t(t.edgeA[k]) +
+              rowOfLane * int32_t(t.edgeB[k]);
+      step2[k] = splati(int32_t(2 * t.edgeB[k]));
+    }
+    const vi8 inColumns = column < splati(r.x1 - r.x0);
+    const vf8 zStep = columnF * splat(depthDx) + rowF * splat(float(t.depth[2]));
+    const double zX = t.depth[0] + t.depth[1] * double(r.x0 - t.originX);
+    for (int y = r.y0; y < r.y1; y += 2) {
+      const bool second = y + 1 < r.y1;
+      const vi8 valid = inColumns & (second ? splati(-1) : (rowOfLane == 0));
+      const vi8 cov = ((ev[0] | ev[1] | ev[2]) >= 0) & valid;
+      for (int k = 0; k < 3; ++k) ev[k] += step2[k];
+      if (!simd::bits(cov)) continue;
+      const size_t li = size_t(y - tile.rect.y0) * TILE_SIZE + size_t(r.x0 - tile.rect.x0);
+      const float zRow = float(zX + t.depth[2] * double(y - t.originY));
+      const vf8 z = simd::vmin(simd::vmax(splat(zRow) + zStep + depthOffset, zMin), zMax);
+      // Two rows of four: gather the halves, test, write them back.
+      float* d0 = depth + li;
+      float* d1 = second ? d0 + TILE_SIZE : nullptr;
+      vf8 stored = splat(INFINITY);
+      std::memcpy(&stored, d0, 16);
+      if (d1) std::memcpy(reinterpret_cast<float*>(&stored) + 4, d1, 16);
+      const vi8 pass = cov & (z > stored);
+      const uint32_t passBits = simd::bits(pass);
+      if (!passBits) continue;
+      const vf8 newDepth = simd::select(pass, z, stored);
+      std::memcpy(d0, &newDepth, 16);
+      if (d1) std::memcpy(d1, reinterpret_cast<const float*>(&newDepth) + 4, 16);
+      uint32_t* v0 = vis + li;
+      vu8 v = vu8{0, 0, 0, 0, 0, 0, 0, 0};
+      std::memcpy(&v, v0, 16);
+      if (d1) std::memcpy(reinterpret_cast<uint32_t*>(&v) + 4, v0 + TILE_SIZE, 16);
+      v = simd::selectu(pass, visValue, v);
+      std::memcpy(v0, &v, 16);
+      if (d1) std::memcpy(v0 + TILE_SIZE, reinterpret_cast<const uint32_t*>(&v) + 4, 16);
+      fragments += uint64_t(std::popcount(passBits));
+    }
+    tile.fragments += fragments;
+    return;
+  }
+  if (t.small && r.x1 - r.x0 <= simd::LANES) {
+    // At most eight pixels wide (most of a detailed model): one lane run per row across its box.
+    vi8 ev[3];
+    for (int k = 0; k < 3; ++k) ev[k] = splati(int32_t(edgeAt(r.x0, r.y0, k) + sampleOffset[k])) + laneA[k];
+    const vi8 valid = laneI < splati(r.x1 - r.x0);
+    const double zX = t.depth[0] + t.depth[1] * double(r.x0 - t.originX);
+    size_t li = size_t(r.y0 - tile.rect.y0) * TILE_SIZE + size_t(r.x0 - tile.rect.x0);
+    for (int y = r.y0; y < r.y1; ++y, li += TILE_SIZE) {
+      const vi8 cov = ((ev[0] | ev[1] | ev[2]) >= 0) & valid;
+      for (int k = 0; k < 3; ++k) ev[k] += rowB[k];
+      if (!simd::bits(cov)) continue;
+      depthRow(li, cov, float(zX + t.depth[2] * double(y - t.originY)));
+    }
+    tile.fragments += fragments;
+    return;
+  }
+  // Larger: 8x8 blocks with trivial reject / accept per whole block (a superset of the clipped
+  // part, so both stay conservative; block-corner offsets of each edge precomputed; edge values
+  // stepped from block to block) and the hierarchical depth test.
+  int64_t reachTerm[3];
+  for (int k = 0; k < 3; ++k)
+    reachTerm[k] = (absI(t.edgeSubA[k]) + absI(t.edgeSubB[k])) * int64_t(view.sampleReach);
+  const int blockX0 = r.x0 - r.x0 % BLOCK_SIZE;
+  const int blockY0 = r.y0 - r.y0 % BLOCK_SIZE;
+  int64_t eRow[3], hiOff[3], loOff[3];
+  for (int k = 0; k < 3; ++k) {
+    eRow[k] = edgeAt(blockX0, blockY0, k);
+    const int64_t ax = t.edgeA[k] * (BLOCK_SIZE - 1), by = t.edgeB[k] * (BLOCK_SIZE - 1);
+    hiOff[k] = (ax > 0 ? ax : 0) + (by > 0 ? by : 0) + reachTerm[k];
+    loOff[k] = (ax < 0 ? ax : 0) + (by < 0 ? by : 0) - reachTerm[k];
+  }
+  const float zFar = t.depthMax, zNear = t.depthMin;
+  for (int by = blockY0; by < r.y1; by += BLOCK_SIZE) {
+    const int y0 = by > r.y0 ? by : r.y0;
+    const int y1 = by + BLOCK_SIZE < r.y1 ? by + BLOCK_SIZE : r.y1;
+    int64_t eBlock[3] = {eRow[0], eRow[1], eRow[2]};
+    for (int k = 0; k < 3; ++k) eRow[k] += BLOCK_SIZE * t.edgeB[k];
+    for (int bx = blockX0; bx < r.x1; bx += BLOCK_SIZE) {
+      const int x0 = bx > r.x0 ? bx : r.x0;
+      const int x1 = bx + BLOCK_SIZE < r.x1 ? bx + BLOCK_SIZE : r.x1;
+      bool reject = false, accept = true, fits = t.small;
+      int64_t e[3];  // at the centre of pixel (bx, y0); the block's lanes are bx .. bx+7
+      for (int k = 0; k < 3; ++k) {
+        reject |= eBlock[k] + hiOff[k] < 0;
+        accept &= eBlock[k] + loOff[k] >= 0;
+        e[k] = eBlock[k] + int64_t(y0 - by) * t.edgeB[k];
+      }
+      if (!fits) {
+        fits = true;
+        for (int k = 0; k < 3; ++k)
+          fits &= absI(eBlock[k]) + 8 * (absI(t.edgeA[k]) + absI(t.edgeB[k])) + reachTerm[k] < (int64_t(1) << 30);
+      }
+      for (int k = 0; k < 3; ++k) eBlock[k] += BLOCK_SIZE * t.edgeA[k];
+      if (reject) continue;
+      const int block = ((by - tile.rect.y0) / BLOCK_SIZE) * (TILE_SIZE / BLOCK_SIZE) + (bx - tile.rect.x0) / BLOCK_SIZE;
+      if (zFar <= buf.blockMin[block]) {
+        ++tile.blocksOccluded;
+        continue;
+      }
+      const vi8 valid = (laneI >= splati(x0 - bx)) & (laneI < splati(x1 - bx));
+      const bool fullBlock = accept && x0 == bx && x1 == bx + BLOCK_SIZE && y0 == by && y1 == by + BLOCK_SIZE;
+      bool allPassed = fullBlock;
+      const double zX = t.depth[0] + t.depth[1] * double(bx - t.originX);
+      size_t li = size_t(y0 - tile.rect.y0) * TILE_SIZE + size_t(bx - tile.rect.x0);
+      if (accept) {
+        for (int y = y0; y < y1; ++y, li += TILE_SIZE)
+          allPassed &= depthRow(li, valid, float(zX + t.depth[2] * double(y - t.originY))) == 0xFFu;
+      } else if (fits) {
+        vi8 ev[3];
+        for (int k = 0; k < 3; ++k) ev[k] = splati(int32_t(e[k] + sampleOffset[k])) + laneA[k];
+        for (int y = y0; y < y1; ++y, li += TILE_SIZE) {
+          const vi8 cov = ((ev[0] | ev[1] | ev[2]) >= 0) & valid;
+          for (int k = 0; k < 3; ++k) ev[k] += rowB[k];
+          if (!simd::bits(cov)) {
+            allPassed = false;
+            continue;
+          }
+          allPassed &= depthRow(li, cov, float(zX + t.depth[2] * double(y - t.originY))) == 0xFFu;
+        }
+      } else {
+        for (int y = y0; y < y1; ++y, li += TILE_SIZE) {
+          vi8 cov = splati(0);
+          for (int j = 0; j < simd::LANES; ++j) {
+            bool in = true;
+            for (int k = 0; k < 3; ++k) in &= e[k] + int64_t(j) * t.edgeA[k] + int64_t(sampleOffset[k]) >= 0;
+            cov[j] = in ? -1 : 0;
+          }
+          cov &= valid;
+          for (int k = 0; k < 3; ++k) e[k] += t.edgeB[k];
+          if (!simd::bits(cov)) {
+            allPassed = false;
+            continue;
+          }
+          allPassed &= depthRow(li, cov, float(zX + t.depth[2] * double(y - t.originY))) == 0xFFu;
+        }
+      }
+      // Every sample of the block now holds a depth >= this triangle's nearest-far bound.
+      if (allPassed && zNear > buf.blockMin[block]) buf.blockMin[block] = zNear;
+    }
+  }
+  tile.fragments += fragments;
+}
+
 }  // namespace
 
 void rasterizeInTile(const TriangleRecord& t, const DrawState& d, TileContext& tile) noexcept {
@@ -533,15 +669,15 @@ void rasterizeInTile(const TriangleRecord& t, const DrawState& d, TileContext& t
   if (tile.view->samples == 1 && lit && d.alphaMode == AlphaMode::Opaque) {
     buf.visTriangles.push_back(&t);
     buf.visStates.push_back(&d);
-    rasterizeSamples<1, true>(t, d, tile, r, uint32_t(buf.visTriangles.size() - 1));
+    rasterizeDeferred(t, tile, r, uint32_t(buf.visTriangles.size() - 1));
     return;
   }
   // Blending reads the colour below: the deferred surfaces must be shaded first.
   if (d.alphaMode == AlphaMode::Blend && lit) resolveVisibility(tile);
   switch (tile.view->samples) {
-    case 1: rasterizeSamples<1, false>(t, d, tile, r, 0); break;
-    case 4: rasterizeSamples<4, false>(t, d, tile, r, 0); break;
-    default: rasterizeSamples<16, false>(t, d, tile, r, 0); break;
+    case 1: rasterizeSamples<1>(t, d, tile, r); break;
+    case 4: rasterizeSamples<4>(t, d, tile, r); break;
+    default: rasterizeSamples<16>(t, d, tile, r); break;
   }
 }
 
