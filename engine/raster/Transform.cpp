@@ -46,13 +46,24 @@ vi4 finiteMask(vf4 a, vf4 b, vf4 c, vf4 d) noexcept {
   return (bits[0] | bits[1] | bits[2] | bits[3]) == 0;
 }
 
+// A matrix with each element splatted across the lanes, once per draw. column[c][r] = m[c][r].
+template <int C, int R>
+struct SplatMatrix {
+  vf4 column[C][R];
+  template <class M>
+  explicit SplatMatrix(const M& m) noexcept {
+    for (int c = 0; c < C; ++c)
+      for (int r = 0; r < R; ++r) column[c][r] = splat4(m[c][r]);
+  }
+};
+
 // Row r of m times (x, y, z, 1) in glm's order: (m0 x + m1 y) + (m2 z + m3 * 1).
-[[gnu::always_inline]] inline vf4 row4(const Mat4f& m, int r, vf4 x, vf4 y, vf4 z) noexcept {
-  return (splat4(m[0][r]) * x + splat4(m[1][r]) * y) + (splat4(m[2][r]) * z + splat4(m[3][r] * 1.0f));
+[[gnu::always_inline]] inline vf4 row4(const SplatMatrix<4, 4>& m, int r, vf4 x, vf4 y, vf4 z) noexcept {
+  return (m.column[0][r] * x + m.column[1][r] * y) + (m.column[2][r] * z + m.column[3][r] * splat4(1.0f));
 }
 // Row r of a 3x3 matrix times (x, y, z) in glm's order: (m0 x + m1 y) + m2 z.
-[[gnu::always_inline]] inline vf4 row3(const Mat3f& m, int r, vf4 x, vf4 y, vf4 z) noexcept {
-  return splat4(m[0][r]) * x + splat4(m[1][r]) * y + splat4(m[2][r]) * z;
+[[gnu::always_inline]] inline vf4 row3(const SplatMatrix<3, 3>& m, int r, vf4 x, vf4 y, vf4 z) noexcept {
+  return m.column[0][r] * x + m.column[1][r] * y + m.column[2][r] * z;
 }
 
 // Round to nearest, ties to even, for |a| < 2^51 (the default rounding mode's nearbyint): adding
@@ -93,17 +104,22 @@ template <class V>
   m[3] = __builtin_shufflevector(t2, t3, 2, 3, 6, 7);
 }
 
-struct Matrices {
-  const Mat4f& eyeFromModel;
-  Mat4f clipFromModel;
-  const Mat3f& normalFromModel;
+// Per draw and view: the matrices and view constants, splatted.
+struct BatchConstants {
+  SplatMatrix<4, 4> eyeFromModel, clipFromModel;
+  SplatMatrix<3, 3> normalFromModel;
+  vd4 guardX, guardY, halfWidth, halfHeight;
+  BatchConstants(const DrawItem& draw, const ViewConstants& view) noexcept
+      : eyeFromModel(draw.eyeFromModel), clipFromModel(drawClipFromModel(draw, view.clipFromEye)),
+        normalFromModel(draw.eyeNormalFromModel), guardX(splatd(view.guardX)), guardY(splatd(view.guardY)),
+        halfWidth(splatd(0.5 * view.width)), halfHeight(splatd(0.5 * view.height)) {}
 };
 
 // Transforms the BATCH vertices whose coordinates are in p (x, y, z interleaved), normals in n
 // (or null), uvs in t (or null); writes lanes [0, lanes) to out. Returns false when a written
 // lane is not finite.
-bool transformBatch(const Matrices& m, const ViewConstants& view, const float* p, const float* n,
-                    const float* t, int lanes, TransformedVertex* out) noexcept {
+[[gnu::always_inline]] inline bool transformBatch(const BatchConstants& m, const float* p, const float* n,
+                                                  const float* t, int lanes, TransformedVertex* out) noexcept {
   vf4 x, y, z;
   deinterleave3(p, x, y, z);
   vf4 eye[3], clip[4], normal[3], uv[2];
@@ -138,7 +154,7 @@ bool transformBatch(const Matrices& m, const ViewConstants& view, const float* p
   // The guard planes scale w by a double factor first: in double.
   const vd4 X = __builtin_convertvector(clip[0], vd4), Y = __builtin_convertvector(clip[1], vd4);
   const vd4 Z = __builtin_convertvector(clip[2], vd4), W = __builtin_convertvector(clip[3], vd4);
-  const vd4 zero = splatd(0.0), gx = splatd(view.guardX) * W, gy = splatd(view.guardY) * W;
+  const vd4 zero = splatd(0.0), gx = m.guardX * W, gy = m.guardY * W;
   const vl4 guard = bitIf64((gx + X) < zero, OUT_GUARD_LEFT) | bitIf64((gx - X) < zero, OUT_GUARD_RIGHT) |
                     bitIf64((gy + Y) < zero, OUT_GUARD_BOTTOM) | bitIf64((gy - Y) < zero, OUT_GUARD_TOP);
   const vi4 code = exact | __builtin_convertvector(guard, vi4);
@@ -151,8 +167,8 @@ bool transformBatch(const Matrices& m, const ViewConstants& view, const float* p
   const vd4 Xs = insideD ? X : zero, Ys = insideD ? Y : zero, Zs = insideD ? Z : zero;
   const vd4 Ws = insideD ? W : splatd(1.0);
   // pixelFromClip: (x/w + 1) W/2 and (1 - y/w) H/2.
-  const vd4 px = (Xs / Ws + splatd(1.0)) * splatd(0.5 * view.width);
-  const vd4 py = (splatd(1.0) - Ys / Ws) * splatd(0.5 * view.height);
+  const vd4 px = (Xs / Ws + splatd(1.0)) * m.halfWidth;
+  const vd4 py = (splatd(1.0) - Ys / Ws) * m.halfHeight;
   const vi4 sx = __builtin_convertvector(roundNearest(px * splatd(double(SUBPIXEL_ONE))), vi4);
   const vi4 sy = __builtin_convertvector(roundNearest(py * splatd(double(SUBPIXEL_ONE))), vi4);
   const vd4 invW = splatd(1.0) / Ws, depth = Zs / Ws;
@@ -181,21 +197,22 @@ bool transformBatch(const Matrices& m, const ViewConstants& view, const float* p
     std::memcpy(v.varyings + 4, &rest[i], sizeof rest[i]);
     std::memcpy(&v.clip, &clipOf[i], sizeof clipOf[i]);
   }
-  bool ok = true;
-  for (int i = 0; i < lanes; ++i) ok &= allFinite[i] != 0;
-  return ok;
+  const vi4 bad = ~allFinite & (vi4{0, 1, 2, 3} < lanes);
+  uint64_t halves[2];
+  std::memcpy(halves, &bad, sizeof halves);
+  return (halves[0] | halves[1]) == 0;
 }
 
 }  // namespace
 
 bool transformVertices(const DrawItem& draw, const ViewConstants& view, uint32_t first, uint32_t count,
                        TransformedVertex* out) noexcept {
-  const Matrices m{draw.eyeFromModel, drawClipFromModel(draw, view.clipFromEye), draw.eyeNormalFromModel};
+  const BatchConstants m(draw, view);
   bool ok = true;
   uint32_t i = first;
   const uint32_t end = first + count;
   for (; i + BATCH <= end; i += BATCH)
-    ok &= transformBatch(m, view, draw.positions + 3 * size_t(i), draw.normals ? draw.normals + 3 * size_t(i) : nullptr,
+    ok &= transformBatch(m, draw.positions + 3 * size_t(i), draw.normals ? draw.normals + 3 * size_t(i) : nullptr,
                          draw.uvs ? draw.uvs + 2 * size_t(i) : nullptr, BATCH, out + i);
   if (i < end) {
     // The last few vertices, padded with zeros (their lanes are computed, never written).
@@ -204,7 +221,7 @@ bool transformVertices(const DrawItem& draw, const ViewConstants& view, uint32_t
     std::memcpy(p, draw.positions + 3 * size_t(i), sizeof(float) * 3 * size_t(lanes));
     if (draw.normals) std::memcpy(n, draw.normals + 3 * size_t(i), sizeof(float) * 3 * size_t(lanes));
     if (draw.uvs) std::memcpy(t, draw.uvs + 2 * size_t(i), sizeof(float) * 2 * size_t(lanes));
-    ok &= transformBatch(m, view, p, draw.normals ? n : nullptr, draw.uvs ? t : nullptr, lanes, out + i);
+    ok &= transformBatch(m, p, draw.normals ? n : nullptr, draw.uvs ? t : nullptr, lanes, out + i);
   }
   return ok;
 }
