@@ -522,6 +522,9 @@ void ViewWork::setup(uint32_t index) noexcept {
   c.pairRecord.clear();
   const size_t tileCount = size_t(tilesX) * size_t(tilesY);
   try {
+    // Room for a chunk's usual records up front: growing by doubling would copy the slots (and
+    // fault in the copies) during the first frames.
+    if (c.records.capacity() < CHUNK_TRIANGLES) c.records.reserve(CHUNK_TRIANGLES);
     for (const Segment& s : c.segments) {
       if (invalid[s.draw]) continue;
       const DrawItem& d = job.draws[order[s.draw]];
