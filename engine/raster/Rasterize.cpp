@@ -474,8 +474,9 @@ void rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const PixelRe
   TileBuffers& buf = *tile.buffers;
   float* const depth = buf.depth.data();
   uint32_t* const vis = buf.vis.data();
-  int32_t sampleOffset[3];  // edge change from the pixel centre to the sample
-  for (int k = 0; k < 3; ++k) sampleOffset[k] = t.edgeSubA[k] * view.sampleSubX[0] + t.edgeSubB[k] * view.sampleSubY[0];
+  int32_t sampleOffset[3] = {0, 0, 0};  // edge change from the pixel centre to the sample
+  if (view.sampleReach != 0)               // else the sample is the centre
+    for (int k = 0; k < 3; ++k) sampleOffset[k] = t.edgeSubA[k] * view.sampleSubX[0] + t.edgeSubB[k] * view.sampleSubY[0];
   const float depthDx = float(t.depth[1]);
   const vf8 depthOffset = splat(float(t.depth[1] * view.sampleX[0] + t.depth[2] * view.sampleY[0]));
   const vf8 laneF = simd::laneIndex();
@@ -588,36 +589,47 @@ void rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const PixelRe
     loOff[k] = (ax < 0 ? ax : 0) + (by < 0 ? by : 0) - reachTerm[k];
   }
   const float zFar = t.depthMax, zNear = t.depthMin;
+  // Blocks are aligned to the tile (tile origins are multiples of BLOCK_SIZE): local indices.
+  static_assert(TILE_SIZE % BLOCK_SIZE == 0 && (BLOCK_SIZE & (BLOCK_SIZE - 1)) == 0, "block index by shifts");
+  constexpr int BLOCK_SHIFT = std::countr_zero(unsigned(BLOCK_SIZE));
   for (int by = blockY0; by < r.y1; by += BLOCK_SIZE) {
     const int y0 = by > r.y0 ? by : r.y0;
     const int y1 = by + BLOCK_SIZE < r.y1 ? by + BLOCK_SIZE : r.y1;
+    const bool fullRows = y0 == by && y1 == by + BLOCK_SIZE;
+    const int blockRow = ((by - tile.rect.y0) >> BLOCK_SHIFT) * (TILE_SIZE / BLOCK_SIZE);
     int64_t eBlock[3] = {eRow[0], eRow[1], eRow[2]};
     for (int k = 0; k < 3; ++k) eRow[k] += BLOCK_SIZE * t.edgeB[k];
     for (int bx = blockX0; bx < r.x1; bx += BLOCK_SIZE) {
-      const int x0 = bx > r.x0 ? bx : r.x0;
-      const int x1 = bx + BLOCK_SIZE < r.x1 ? bx + BLOCK_SIZE : r.x1;
-      bool reject = false, accept = true, fits = t.small;
-      int64_t e[3];  // at the centre of pixel (bx, y0); the block's lanes are bx .. bx+7
+      bool reject = false, accept = true;
       for (int k = 0; k < 3; ++k) {
         reject |= eBlock[k] + hiOff[k] < 0;
         accept &= eBlock[k] + loOff[k] >= 0;
-        e[k] = eBlock[k] + int64_t(y0 - by) * t.edgeB[k];
       }
-      if (!fits) {
-        fits = true;
-        for (int k = 0; k < 3; ++k)
-          fits &= absI(eBlock[k]) + 8 * (absI(t.edgeA[k]) + absI(t.edgeB[k])) + reachTerm[k] < (int64_t(1) << 30);
+      int64_t e[3];  // at the centre of pixel (bx, y0); the block's lanes are bx .. bx+7
+      for (int k = 0; k < 3; ++k) {
+        e[k] = eBlock[k];
+        eBlock[k] += BLOCK_SIZE * t.edgeA[k];
       }
-      for (int k = 0; k < 3; ++k) eBlock[k] += BLOCK_SIZE * t.edgeA[k];
       if (reject) continue;
-      const int block = ((by - tile.rect.y0) / BLOCK_SIZE) * (TILE_SIZE / BLOCK_SIZE) + (bx - tile.rect.x0) / BLOCK_SIZE;
+      const int block = blockRow + ((bx - tile.rect.x0) >> BLOCK_SHIFT);
       if (zFar <= buf.blockMin[block]) {
         ++tile.blocksOccluded;
         continue;
       }
+      bool fits = t.small;
+      if (!accept) {
+        if (!fits) {
+          fits = true;
+          for (int k = 0; k < 3; ++k)
+            fits &= absI(e[k]) + 8 * (absI(t.edgeA[k]) + absI(t.edgeB[k])) + reachTerm[k] < (int64_t(1) << 30);
+        }
+        if (y0 != by)
+          for (int k = 0; k < 3; ++k) e[k] += int64_t(y0 - by) * t.edgeB[k];
+      }
+      const int x0 = bx > r.x0 ? bx : r.x0;
+      const int x1 = bx + BLOCK_SIZE < r.x1 ? bx + BLOCK_SIZE : r.x1;
       const vi8 valid = (laneI >= splati(x0 - bx)) & (laneI < splati(x1 - bx));
-      const bool fullBlock = accept && x0 == bx && x1 == bx + BLOCK_SIZE && y0 == by && y1 == by + BLOCK_SIZE;
-      bool allPassed = fullBlock;
+      bool allPassed = accept && fullRows && x0 == bx && x1 == bx + BLOCK_SIZE;
       const double zX = t.depth[0] + t.depth[1] * double(bx - t.originX);
       size_t li = size_t(y0 - tile.rect.y0) * TILE_SIZE + size_t(bx - tile.rect.x0);
       if (accept) {
