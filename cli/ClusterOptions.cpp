@@ -11,10 +11,11 @@ namespace cavern::cli {
 std::shared_ptr<ClusterNode> startCluster(const Args& args, const DisplayConfig& display, const std::string& tool) {
   if (!args.flag("cluster")) {
     for (const std::string& o : CLUSTER_VALUE_OPTIONS)
-      if (args.has(o)) throw Error(tool + ": --" + o + " needs --cluster");
+      if (o != "cluster-split" && args.has(o)) throw Error(tool + ": --" + o + " needs --cluster");
     return nullptr;
   }
   ClusterNodeOptions o;
+  o.split = splitFromArgs(args, display);
   o.tool = tool;
   o.assign = args.valueOr("cluster-assign", "");
   if (args.has("barrier-timeout")) o.barrierTimeoutS = args.number("barrier-timeout", 10.0);
@@ -30,6 +31,11 @@ std::shared_ptr<ClusterNode> startCluster(const Args& args, const DisplayConfig&
   }
   if (args.has("cluster-perturb-rank")) o.perturbRank = static_cast<int>(args.integer("cluster-perturb-rank", -1));
   return startClusterNode(display, o);
+}
+
+std::vector<WallSplitSpec> splitFromArgs(const Args& args, const DisplayConfig& display) {
+  if (auto spec = args.value("cluster-split")) return parseSplitOption(*spec, display);
+  return {};
 }
 
 ClusterDecision broadcastFrame(ClusterNode& c, int64_t frame, double displayTime, const Pose& rank0Head,

@@ -22,6 +22,10 @@ inline constexpr const char* CLUSTER_OPTIONS_HELP =
     "                   frames.csv and summary.json with every rank's render, barrier wait, views\n"
     "                   and level\n"
     "  --cluster-assign SPEC   override: RANK:WALL[,WALL...][;...], e.g. \"0:front,left;1:right,floor\"\n"
+    "  --cluster-split SPEC    sort-first: WALL=COLUMNSxROWS[,...], e.g. \"front=2x1\": the wall's tiles\n"
+    "                          (sub-screens \"front#0\", \"front#1\", ...) are spread over the ranks like walls\n"
+    "                          and put back together on the rank of its first tile, which shows it (also\n"
+    "                          without --cluster: the same images from one process)\n"
     "  --barrier-timeout S     seconds a rank may be late before the job is aborted, naming it\n"
     "                          (default: the config's barrier_timeout_s, 10)\n"
     "  --cluster-stall R:K     test: rank R stalls before the barrier of frame K (a hung node)\n"
@@ -33,13 +37,16 @@ inline constexpr const char* CLUSTER_OPTIONS_HELP =
 
 // The option names run and replay accept for the cluster (values, then flags).
 inline const std::vector<std::string> CLUSTER_VALUE_OPTIONS = {"cluster-assign", "barrier-timeout", "cluster-stall",
-                                                               "cluster-perturb-rank"};
+                                                               "cluster-perturb-rank", "cluster-split"};
 inline const std::vector<std::string> CLUSTER_FLAG_OPTIONS = {"cluster", "view-manifests"};
 
 // Without --cluster: null (and the cluster-only options are refused). With it: starts MPI,
 // assigns the walls and checks the options; every rank returns the same verdict (on a problem
 // rank 0 prints it and all throw Error). `tool` names the command in messages ("cavern replay").
 std::shared_ptr<ClusterNode> startCluster(const Args& args, const DisplayConfig& display, const std::string& tool);
+
+// --cluster-split's walls (empty without it).
+std::vector<WallSplitSpec> splitFromArgs(const Args& args, const DisplayConfig& display);
 
 // What rank 0 decided for frame k (head pose, navigation), on every rank (rank 0 passes its own).
 struct ClusterDecision {

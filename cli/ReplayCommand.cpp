@@ -30,6 +30,7 @@
 #include "cavern/trackers/ReplaySource.h"
 #include "cavern/trackers/TrackFormat.h"
 #include "cavern/app/AppRuntime.h"
+#include "cavern/app/TileCompositor.h"
 
 namespace cavern::cli {
 
@@ -123,8 +124,16 @@ int replayCommand(const std::vector<std::string>& argv) {
   for (const Instance& in : scene.instances) sceneFromModel.push_back(in.roomFromModel);
   std::shared_ptr<ClusterNode> cluster = startCluster(args, display, "cavern replay");
   const bool writer = !cluster || cluster->root();  // rank 0 writes the run's files
-  // In a cluster this process renders (and writes the images of) its own walls only.
-  const DisplayConfig& ownDisplay = cluster ? cluster->ownWalls : display;
+  // In a cluster this process renders its own walls (or sort-first tiles) and writes the images of
+  // the walls it shows.
+  TiledDisplay tiling;
+  if (!cluster) tiling = splitWalls(display, splitFromArgs(args, display));
+  const DisplayConfig& ownDisplay = cluster ? cluster->ownWalls : tiling.split ? tiling.tiled : display;
+  const DisplayConfig& shownDisplay = cluster ? cluster->ownShown : display;
+  std::unique_ptr<TileCompositor> compositor;
+  if (cluster && cluster->tiling.split) compositor = std::make_unique<TileCompositor>(display, *cluster);
+  else if (tiling.split) compositor = std::make_unique<TileCompositor>(display, tiling);
+  Frame composed;
   HeadTrack track = loadTrack(args.value("track"), display);
   for (const std::string& w : track.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   if (track.up != display.up) track = track.withUp(display.up);
@@ -188,11 +197,14 @@ int replayCommand(const std::vector<std::string>& argv) {
   // t = k / rate, or in a cluster from rank 0's broadcast.
   HeadSample frameHead;
   double syncMs = 0.0, barrierMs = 0.0;
-  FrameScheduler::PresentFn beforePresent;
+  // The scheduler's present puts sort-first tiles together and waits at the swap barrier, so rank
+  // 0's frame time (and with --degrade its quality decisions, which every rank follows) includes
+  // waiting for the slowest rank.
+  FrameScheduler::PresentFn beforePresent = [&](const Frame& rendered, uint64_t n) {
+    if (compositor) compositor->compose(n, rendered, composed);
+    if (cluster) barrierMs = cluster->swapBarrier(static_cast<int64_t>(n));
+  };
   if (cluster) {
-    // The swap barrier is the scheduler's present, so rank 0's frame time (and with --degrade its
-    // quality decisions, which every rank follows) includes waiting for the slowest rank.
-    beforePresent = [&](const Frame&, uint64_t n) { barrierMs = cluster->swapBarrier(static_cast<int64_t>(n)); };
     if (so.degradation.enabled)
       so.agree = [&](FrameAgreement& a) {
         ClusterFrameState s;
@@ -223,7 +235,7 @@ int replayCommand(const std::vector<std::string>& argv) {
   if (cluster) {
     ClusterStatsLog::csvHeader(csv, cluster->size());
   } else {
-    for (const WallConfig& w : display.walls)
+    for (const WallConfig& w : ownDisplay.walls)
       for (Eye e : eyes) csv << "," << w.output << "_" << eyeName(e) << "_ms";
   }
   csv << ",total_ms,over_budget\n";
@@ -256,13 +268,13 @@ int replayCommand(const std::vector<std::string>& argv) {
       appliedNavigation = navigation;
     }
     const FrameRecord& rec = scheduler.runFrame();
-    const Frame& frame = scheduler.presentedFrame();
+    const Frame& frame = compositor ? composed : scheduler.presentedFrame();
     const double t = rec.displayTime;
     const auto presentStart = std::chrono::steady_clock::now();
     if (!noImages && (allImages || k % every == 0)) {
       for (const WallEyeView& v : frame.views) {
         const std::string name =
-            frameName(k) + "_" + ownDisplay.walls[v.wall].output + "_" + std::string(eyeName(v.eye));
+            frameName(k) + "_" + shownDisplay.walls[v.wall].output + "_" + std::string(eyeName(v.eye));
         writeColourPng(out / (name + ".png"), v.target);
         if (args.flag("view-manifests")) std::ofstream(out / (name + ".view")) << viewManifest(v.view);
         ++imagesWritten;
@@ -296,7 +308,7 @@ int replayCommand(const std::vector<std::string>& argv) {
     if (k == contactFrame && writer) {
       std::vector<ContactSheetTile> tiles;
       for (const WallEyeView& v : frame.views)
-        tiles.push_back({&v.target, ownDisplay.walls[v.wall].output + " / " + std::string(eyeName(v.eye)) +
+        tiles.push_back({&v.target, shownDisplay.walls[v.wall].output + " / " + std::string(eyeName(v.eye)) +
                                         (v.view.visible ? "" : " (not visible)")});
       char title[160];
       std::snprintf(title, sizeof title, "cavern replay  %s  frame %ld  t = %.3f s", display.name.c_str(), k, t);
@@ -332,7 +344,7 @@ int replayCommand(const std::vector<std::string>& argv) {
      << ",\n  \"scene\": " << jsonQuote(scene.source);
   if (cluster) {
     js << ",\n  ";
-    rankStats.writeJson(js, *cluster, display);
+    rankStats.writeJson(js, *cluster);
   }
   js << "\n}\n";
   js.close();

@@ -141,6 +141,7 @@ int runCommand(const std::vector<std::string>& argv) {
     throw Error("cavern run: --view-manifests needs --headless and --save-frames");
   // On a cluster, rank 0 alone opens the tracker (and the wand and navigator, in runApplication).
   o.cluster = startCluster(args, o.display, "cavern run");
+  if (!o.cluster) o.split = splitFromArgs(args, o.display);
   if (trackerSpec && (!o.cluster || o.cluster->root())) {
     // The display's tracking calibration, filters and prediction ("tracking", viewer poses).
     TrackerOpenOptions to;

@@ -38,6 +38,7 @@ cavern_test_suite(test_trackers_net ${CMAKE_CURRENT_SOURCE_DIR}/unit/trackers_ne
 cavern_test_suite(test_trackers_filter ${CMAKE_CURRENT_SOURCE_DIR}/unit/trackers_filter unit cavern_trackers)
 cavern_test_suite(test_cluster ${CMAKE_CURRENT_SOURCE_DIR}/unit/cluster unit cavern_cluster)
 cavern_test_suite(test_nav ${CMAKE_CURRENT_SOURCE_DIR}/unit/nav unit cavern_nav)
+cavern_test_suite(test_app ${CMAKE_CURRENT_SOURCE_DIR}/unit/app unit cavern_app)
 cavern_test_suite(test_frame_loop ${CMAKE_CURRENT_SOURCE_DIR}/unit/frame_loop unit cavern_frame cavern_trackers)
 cavern_test_suite(test_window ${CMAKE_CURRENT_SOURCE_DIR}/window window cavern_present glfw)
 cavern_test_suite(test_accuracy ${CMAKE_CURRENT_SOURCE_DIR}/accuracy accuracy cavern_frame cavern_trackers cavern_groundtruth)

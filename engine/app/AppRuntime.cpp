@@ -14,6 +14,7 @@
 
 #include "cavern/app/AppCluster.h"
 #include "cavern/app/RunReport.h"
+#include "cavern/app/TileCompositor.h"
 #include "cavern/base/Error.h"
 #include "cavern/base/Format.h"
 #include "cavern/base/Json.h"
@@ -169,7 +170,14 @@ int runApplication(Application& app, AppOptions o) {
   std::unique_ptr<AppCluster> cluster;
   if (o.cluster) cluster = std::make_unique<AppCluster>(*o.cluster);
   const bool root = !cluster || o.cluster->root();
-  const DisplayConfig& own = cluster ? o.cluster->ownWalls : display;
+  // What this process renders (`own`: its walls, or its sort-first tiles) and shows (`shown`).
+  TiledDisplay tiling;
+  if (!cluster && !o.split.empty()) tiling = splitWalls(display, o.split);
+  const DisplayConfig& own = cluster ? o.cluster->ownWalls : tiling.split ? tiling.tiled : display;
+  const DisplayConfig& shownDisplay = cluster ? o.cluster->ownShown : display;
+  std::unique_ptr<TileCompositor> compositor;
+  if (cluster && o.cluster->tiling.split) compositor = std::make_unique<TileCompositor>(display, *o.cluster);
+  else if (tiling.split) compositor = std::make_unique<TileCompositor>(display, tiling);
   if (!root) {
     o.head.reset();  // rank 0's pose arrives with every frame
     o.wand.reset();
@@ -247,10 +255,10 @@ int runApplication(Application& app, AppOptions o) {
       fs::create_directories(po.directory, ec);
       if (ec) throw Error("cannot create " + po.directory.string() + ": " + ec.message());
     }
-    presenter = std::make_unique<ImagePresenter>(own, po);
+    presenter = std::make_unique<ImagePresenter>(shownDisplay, po);
     if (o.frames < 0) o.frames = std::max(1L, std::lround(rate));
   } else {
-    presenter = makeWindowPresenter(own);
+    presenter = makeWindowPresenter(shownDisplay);
   }
 
   FrameRendererOptions ro;
@@ -289,14 +297,14 @@ int runApplication(Application& app, AppOptions o) {
     };
   }
   // HMD-style walls with a lens: each eye's image is pre-warped for its lens before it is shown.
-  std::vector<std::optional<LensWarp>> lenses(own.walls.size());
+  std::vector<std::optional<LensWarp>> lenses(shownDisplay.walls.size());
   bool anyLens = false;
-  for (std::size_t w = 0; w < own.walls.size(); ++w)
-    if (own.walls[w].lens && own.walls[w].lens->given) {
-      lenses[w] = LensWarp::forWall(own.walls[w]);
+  for (std::size_t w = 0; w < shownDisplay.walls.size(); ++w)
+    if (shownDisplay.walls[w].lens && shownDisplay.walls[w].lens->given) {
+      lenses[w] = LensWarp::forWall(shownDisplay.walls[w]);
       anyLens = true;
     }
-  Frame warped;
+  Frame warped, composed;
   raster::Target panel;
   bool alignMode = false;
   StereoPacking packing = StereoPacking::Mono;  // P cycles from here
@@ -307,12 +315,14 @@ int runApplication(Application& app, AppOptions o) {
     char digits[32];
     std::snprintf(digits, sizeof digits, "%06llu", static_cast<unsigned long long>(n));
     for (const WallEyeView& v : f.views)
-      std::ofstream(o.out / "frames" / (own.walls[v.wall].output + "_" + std::string(eyeName(v.eye)) + "_" + digits + ".view"))
+      std::ofstream(o.out / "frames" / (shownDisplay.walls[v.wall].output + "_" + std::string(eyeName(v.eye)) + "_" + digits + ".view"))
           << viewManifest(v.view);
   };
   FrameScheduler scheduler(
       renderer, headAt,
-      [&, shown](const Frame& f, uint64_t n) {
+      [&, shown](const Frame& rendered, uint64_t n) {
+        if (compositor) compositor->compose(n, rendered, composed);  // sort-first tiles into their walls
+        const Frame& f = compositor ? composed : rendered;
         if (cluster) cluster->swapBarrier(n);  // every wall shows frame n together
         if (manifests) writeManifests(f, n);
         if (!anyLens && !alignMode) {
@@ -320,7 +330,7 @@ int runApplication(Application& app, AppOptions o) {
           return;
         }
         if (alignMode)  // F2: the alignment patterns (cavern align) for the frame's head, instead of the scene
-          drawAlignmentFrame(own, own.viewer.eyes, f.roomFromHead, AlignmentOptions{}, warped);
+          drawAlignmentFrame(shownDisplay, shownDisplay.viewer.eyes, f.roomFromHead, AlignmentOptions{}, warped);
         else
           warped = f;
         for (WallEyeView& v : warped.views)
@@ -514,7 +524,6 @@ int runApplication(Application& app, AppOptions o) {
     if (cluster) {
       info.clusterLog = &cluster->log();
       info.clusterNode = o.cluster.get();
-      info.clusterDisplay = &display;
     }
     writeRunReport(o.out, own, scene, scheduler, info);
   }

@@ -44,7 +44,7 @@ void writeRunReport(const std::filesystem::path& out, const DisplayConfig& displ
     for (Eye e : eyes) csv << "," << w.output << "_" << eyeName(e) << "_ms";
   csv << ",render_ms,present_ms,total_ms,missed,vsyncs_dropped,reused,level,samples,scale,views_rasterized,"
          "views_cleared,views_copied";
-  const bool cluster = info.clusterLog && info.clusterNode && info.clusterDisplay;
+  const bool cluster = info.clusterLog && info.clusterNode;
   if (cluster) ClusterStatsLog::csvHeader(csv, info.clusterNode->size());
   csv << "\n";
   std::vector<double> totalMs, renderMs, presentMs, ageMs;
@@ -108,7 +108,7 @@ void writeRunReport(const std::filesystem::path& out, const DisplayConfig& displ
      << ",\n  \"display\": " << jsonQuote(display.file) << ",\n  \"scene\": " << jsonQuote(scene.source);
   if (cluster) {
     js << ",\n  ";
-    info.clusterLog->writeJson(js, *info.clusterNode, *info.clusterDisplay);
+    info.clusterLog->writeJson(js, *info.clusterNode);
   }
   js << "\n}\n";
   js.close();

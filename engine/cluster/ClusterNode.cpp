@@ -20,6 +20,12 @@ Pose ClusterNode::perturbed(const Pose& head) const noexcept {
   return p;
 }
 
+int ClusterNode::ownerOfWall(int wall) const {
+  for (std::size_t t = 0; t < tiling.tiles.size(); ++t)
+    if (tiling.tiles[t].wall == wall) return assignment.rankOfWall[t];
+  return -1;
+}
+
 double ClusterNode::swapBarrier(int64_t frame) {
   if (frame == stallFrame) {
     std::fprintf(stderr, "cavern: %s stalls before the swap barrier of frame %lld (--cluster-stall)\n",
@@ -78,15 +84,30 @@ std::unique_ptr<ClusterNode> startClusterNode(const DisplayConfig& display, cons
     if (!(timeout > 0) || timeout > 86400) problem = "--barrier-timeout must be in (0, 86400] seconds";
   }
   if (problem.empty()) {
-    c->assignment = assignWalls(d, c->mpi->size(), c->mpi->hosts());
+    try {
+      c->tiling = splitWalls(d, o.split);
+    } catch (const Error& e) {
+      problem = e.what();
+    }
+  }
+  if (problem.empty()) {
+    c->assignment = assignWalls(c->tiling.tiled, c->mpi->size(), c->mpi->hosts());
     for (const std::string& p : c->assignment.problems) problem += (problem.empty() ? "" : "\n  ") + p;
   }
   if (problem.empty()) {
     // Every rank checks every rank's windows, so all reach the same verdict.
     for (int r = 0; r < c->mpi->size() && problem.empty(); ++r) {
+      std::vector<int> shown;
+      for (std::size_t w = 0; w < display.walls.size(); ++w)
+        if (c->ownerOfWall(static_cast<int>(w)) == r) shown.push_back(static_cast<int>(w));
       try {
-        DisplayConfig own = displayForWalls(display, c->assignment.wallsOfRank[static_cast<std::size_t>(r)]);
-        if (r == c->mpi->rank()) c->ownWalls = std::move(own);
+        DisplayConfig own = displayForWalls(display, shown);
+        if (r == c->mpi->rank()) {
+          c->ownShown = std::move(own);
+          c->shownWalls = shown;
+          c->ownTiles = c->assignment.wallsOfRank[static_cast<std::size_t>(r)];
+          c->ownWalls = displayForWalls(c->tiling.tiled, c->ownTiles);
+        }
       } catch (const Error& e) {
         problem = e.what();
       }
@@ -104,7 +125,7 @@ std::unique_ptr<ClusterNode> startClusterNode(const DisplayConfig& display, cons
     for (int r = 0; r < c->mpi->size(); ++r) {
       std::string walls;
       for (int w : c->assignment.wallsOfRank[static_cast<std::size_t>(r)])
-        walls += (walls.empty() ? "" : ", ") + display.walls[static_cast<std::size_t>(w)].name;
+        walls += (walls.empty() ? "" : ", ") + c->tiling.tiled.walls[static_cast<std::size_t>(w)].name;
       std::fprintf(stderr, "cluster: %s renders %s\n", c->mpi->describeRank(r).c_str(),
                    walls.empty() ? "nothing" : walls.c_str());
     }

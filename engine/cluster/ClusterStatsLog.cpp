@@ -23,7 +23,8 @@ void ClusterStatsLog::csvCells(std::ostream& out, std::size_t i) const {
         << r.level;
 }
 
-void ClusterStatsLog::writeJson(std::ostream& js, const ClusterNode& node, const DisplayConfig& display) const {
+void ClusterStatsLog::writeJson(std::ostream& js, const ClusterNode& node) const {
+  const DisplayConfig& display = node.tiling.tiled;
   // Per rank: host, walls, and what it did (render, barrier wait, views rasterized): a slow node
   // shows as a high render time and the others' barrier waits.
   js << "\"cluster\": {\"ranks\": " << node.size() << ", \"per_rank\": [";

@@ -85,6 +85,32 @@ double ClusterSync::broadcast(ClusterFrameState& state, std::vector<uint8_t>* pa
   return msSince(t0);
 }
 
+double ClusterSync::exchange(int64_t frame, const std::vector<Transfer>& sends, const std::vector<Transfer>& receives) {
+  const auto t0 = Clock::now();
+  std::vector<MPI_Request> requests(sends.size() + receives.size(), MPI_REQUEST_NULL);
+  for (std::size_t i = 0; i < receives.size(); ++i)
+    MPI_Irecv(receives[i].data, static_cast<int>(receives[i].bytes), MPI_BYTE, receives[i].rank, receives[i].tag,
+              MPI_COMM_WORLD, &requests[i]);
+  for (std::size_t i = 0; i < sends.size(); ++i)
+    MPI_Isend(sends[i].data, static_cast<int>(sends[i].bytes), MPI_BYTE, sends[i].rank, sends[i].tag, MPI_COMM_WORLD,
+              &requests[receives.size() + i]);
+  if (!requests.empty() && !waitUntil(requests.data(), static_cast<int>(requests.size()), after(mTimeoutS))) {
+    std::string late;
+    for (std::size_t i = 0; i < requests.size(); ++i) {
+      int done = 0;
+      MPI_Test(&requests[i], &done, MPI_STATUS_IGNORE);
+      if (!done) {
+        late = i < receives.size() ? "the tile from " + mMpi->describeRank(receives[i].rank)
+                                   : "the tile for " + mMpi->describeRank(sends[i - receives.size()].rank);
+        break;
+      }
+    }
+    mMpi->abort("sort-first tiles of frame " + std::to_string(frame) + ": " + late + " did not arrive within " +
+                secondsText(mTimeoutS) + "; aborting the job");
+  }
+  return msSince(t0);
+}
+
 double ClusterSync::swapBarrier(int64_t frame) {
   const auto t0 = Clock::now();
   const int size = mMpi->size();

@@ -25,6 +25,13 @@ add_test(NAME mpi_replay_bit_identical
   COMMAND ${CMAKE_COMMAND} -DCAVERN=$<TARGET_FILE:cavern> "-DMPIRUN=${_mpirun_arg}"
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/replay_work -DNAVIGATION=${PROJECT_SOURCE_DIR}/tests/data/tracks/navigation_small.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/ClusterReplayTest.cmake)
 set_tests_properties(mpi_replay_bit_identical PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 600)
+# Sort-first: front in two tiles and floor in four, spread over the ranks like walls and put back
+# together on each wall's owner: byte-identical to one process with the same split.
+add_test(NAME mpi_replay_split_bit_identical
+  COMMAND ${CMAKE_COMMAND} -DCAVERN=$<TARGET_FILE:cavern> "-DMPIRUN=${_mpirun_arg}" -DSPLIT=front=2x1,floor=2x2
+          -DSPLIT_TILES=8 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/replay_split_work
+          -DNAVIGATION=${PROJECT_SOURCE_DIR}/tests/data/tracks/navigation_small.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/ClusterReplayTest.cmake)
+set_tests_properties(mpi_replay_split_bit_identical PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 600)
 # A rank that stalls in the CLI: rank 0 names it and its host, and the job ends.
 add_test(NAME mpi_replay_stall_named COMMAND ${CAVERN_MPIRUN} -np 2 $<TARGET_FILE:cavern> replay --cluster
          --frames 4 --images none --threads 1 --quiet --barrier-timeout 1.5 --cluster-stall 1:2
@@ -44,6 +51,10 @@ add_test(NAME mpi_run_bit_identical
   COMMAND ${CMAKE_COMMAND} -DCAVERN=$<TARGET_FILE:cavern> "-DMPIRUN=${_mpirun_arg}"
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_work -P ${CMAKE_CURRENT_SOURCE_DIR}/ClusterRunTest.cmake)
 set_tests_properties(mpi_run_bit_identical PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 600)
+add_test(NAME mpi_run_split_bit_identical
+  COMMAND ${CMAKE_COMMAND} -DCAVERN=$<TARGET_FILE:cavern> "-DMPIRUN=${_mpirun_arg}" -DSPLIT=front=2x1,floor=2x2
+          -DSPLIT_TILES=8 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_split_work -P ${CMAKE_CURRENT_SOURCE_DIR}/ClusterRunTest.cmake)
+set_tests_properties(mpi_run_split_bit_identical PROPERTIES LABELS mpi RUN_SERIAL TRUE TIMEOUT 600)
 # The animated demo application on a cluster: its animation and wand grab are identical on every rank.
 add_test(NAME mpi_demo_bit_identical
   COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:demo_cave_animation> "-DMPIRUN=${_mpirun_arg}"

@@ -3,6 +3,7 @@
 # head motion, a stereo-packing switch) and the gaze wand replayed on every rank; each rank
 # rasterized only its own walls; a run whose rank 1 moves the head by one ulp of a metre must fail
 # the comparison (the control).
+# With -DSPLIT=... -DSPLIT_TILES=n: the same with sort-first tiles.
 # With -DDEMO=<demo_cave_animation>: the same comparison for the animated, wand-grabbing demo
 # application (its edits made on every rank from rank 0's inputs), 6 frames, no control.
 #   -DCAVERN=... -DMPIRUN="mpirun;--allow-run-as-root;..." -DWORK=dir [-DDEMO=...]
@@ -15,6 +16,11 @@ else()
   set(args run --headless --frame-clock --frames 3 --save-frames --view-manifests --threads 1 --quiet
            --wand gaze --keys "I:0-2,W:1-2,Q:2,P:1")
   set(expected_files 36)  # 3 frames x 4 walls: one image per wall and two view manifests
+endif()
+set(views_total 24)  # 3 frames x 2 eyes x 4 walls
+if(DEFINED SPLIT)  # -DSPLIT=front=2x1,... -DSPLIT_TILES=n: sort-first tiles (the reference split too)
+  list(APPEND args --cluster-split ${SPLIT})
+  math(EXPR views_total "6 * ${SPLIT_TILES}")
 endif()
 set(FRAME_SUBDIR frames)
 file(REMOVE_RECURSE ${WORK})
@@ -45,7 +51,7 @@ foreach(np ${rank_counts})
     message(FATAL_ERROR "${np} ranks: not byte-identical to one process: ${bad}")
   endif()
   if(NOT DEFINED DEMO)
-    check_views_per_rank(${WORK}/np${np} ${np} 6 24)  # 3 frames x 2 eyes per wall
+    check_views_per_rank(${WORK}/np${np} ${np} 6 ${views_total})  # 3 frames x 2 eyes per wall or tile
   endif()
   message(STATUS "${np} ranks: ${n_ref} frame files byte-identical to one process")
 endforeach()

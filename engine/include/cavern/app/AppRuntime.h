@@ -50,6 +50,9 @@ struct AppOptions {
   // each present. Quality levels are rank 0's (its frame time includes the barrier wait, so the
   // slowest rank degrades the cluster).
   std::shared_ptr<ClusterNode> cluster;
+  // Walls rendered as sort-first tiles (one process; on a cluster the node's split applies): the
+  // same images a cluster with this split shows, for any number of ranks.
+  std::vector<WallSplitSpec> split;
 };
 
 // Keys: the simulated head as `cavern run --help` says (W/S/A/D, arrows, Q/E, C, Shift, Space,

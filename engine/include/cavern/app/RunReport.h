@@ -18,11 +18,9 @@ struct RunReportInfo {
   bool degradationEnabled = true;
   std::string presenter, poseSource;
   // A cluster run (rank 0): every rank's figures, added as per-rank columns of frames.csv and
-  // the "cluster" object of summary.json; the display there is rank 0's own walls, this one the
-  // whole display (for the walls' names).
+  // the "cluster" object of summary.json (the display given is what rank 0 rendered).
   const ClusterStatsLog* clusterLog = nullptr;
   const ClusterNode* clusterNode = nullptr;
-  const DisplayConfig* clusterDisplay = nullptr;
 };
 
 // frames.csv: per frame display time, pose status and age, prediction, render ms per wall and

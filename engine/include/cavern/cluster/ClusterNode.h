@@ -10,6 +10,7 @@
 #include "cavern/cluster/ClusterSync.h"
 #include "cavern/cluster/MpiSession.h"
 #include "cavern/cluster/WallAssignment.h"
+#include "cavern/cluster/WallSplit.h"
 #include "cavern/display/DisplayConfig.h"
 
 namespace cavern {
@@ -22,17 +23,24 @@ struct ClusterNodeOptions {
   int stallRank = -1;                    // test: this rank stalls before the swap barrier of
   int64_t stallFrame = -1;               //       this frame (a hung node)
   int perturbRank = -1;                  // test: this rank moves the head by one ulp of a metre
+  std::vector<WallSplitSpec> split;      // walls rendered as sort-first tiles over several ranks
 };
 
 struct ClusterNode {
   std::unique_ptr<MpiSession> mpi;
   std::unique_ptr<ClusterSync> sync;
-  WallAssignment assignment;
-  DisplayConfig ownWalls;        // the display with this rank's walls (file order) and their windows
+  TiledDisplay tiling;           // the display with split walls as tiles (none split: the walls)
+  WallAssignment assignment;     // over tiling.tiled's walls (tiles)
+  DisplayConfig ownWalls;        // what this rank renders: its tiles (file order)
+  std::vector<int> ownTiles;     // their indices in tiling.tiled
+  DisplayConfig ownShown;        // what this rank shows: the walls it owns and their windows (a split
+                                 // wall's owner is the rank of its first tile; nothing split: ownWalls)
+  std::vector<int> shownWalls;   // their indices in the original display
   int64_t stallFrame = -1;       // this rank stalls before the barrier of this frame (test)
   bool perturb = false;          // this rank perturbs the head by one ulp (test)
 
   bool root() const noexcept { return mpi->root(); }
+  int ownerOfWall(int wall) const;  // the rank that shows wall `wall` (original index)
   int rank() const noexcept { return mpi->rank(); }
   int size() const noexcept { return mpi->size(); }
   // The head as this rank uses it: rank 0's, moved by 2^-52 m in x on the perturbed rank.
@@ -41,9 +49,9 @@ struct ClusterNode {
   double swapBarrier(int64_t frame);
 };
 
-// Starts MPI, assigns the walls and builds this rank's display. Every rank returns the same
-// verdict: on a problem (a wall without a rank, a window showing walls of two ranks, a bad
-// option) rank 0 prints it and every rank throws Error.
+// Starts MPI, splits the walls asked for into tiles, assigns the tiles and builds this rank's
+// displays. Every rank returns the same verdict: on a problem (a wall without a rank, a window
+// showing walls of two ranks, a bad option) rank 0 prints it and every rank throws Error.
 std::unique_ptr<ClusterNode> startClusterNode(const DisplayConfig& display, const ClusterNodeOptions& options);
 
 // The display restricted to `walls` (indices into display.walls, ascending): those walls, and the

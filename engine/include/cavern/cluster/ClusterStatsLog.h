@@ -23,7 +23,8 @@ public:
   // "\"cluster\": {...}" (no leading comma): ranks, and per rank its host, walls, the views it
   // rasterized and skipped, render, barrier-wait and sync percentiles, and whether every frame
   // was rendered at rank 0's quality level.
-  void writeJson(std::ostream& out, const ClusterNode& node, const DisplayConfig& display) const;
+  // Walls are named as the rank rendered them (a split wall's tiles: "front#0", ...).
+  void writeJson(std::ostream& out, const ClusterNode& node) const;
 
 private:
   std::vector<std::vector<RankFrameStats>> mFrames;  // rank 0: per frame, per rank

@@ -1,6 +1,7 @@
 // Per-frame synchronisation of a cluster: rank 0's frame state to all, a software swap barrier, stats to rank 0.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -62,6 +63,18 @@ public:
   // (An MPI barrier is not genlock: the presents that follow still drift by the ranks' present
   // latency and vsync phase; see the README for NV swap groups.)
   double swapBarrier(int64_t frame);
+
+  // One block of bytes between this rank and another (a sort-first tile on its way to the rank that
+  // shows its wall). Tags below 1000 are free for callers.
+  struct Transfer {
+    int rank = 0;
+    int tag = 0;
+    void* data = nullptr;
+    std::size_t bytes = 0;
+  };
+  // Posts every send and receive and returns when all are done (ms spent); one that is not done
+  // within the timeout ends the job naming the rank it was waiting for.
+  double exchange(int64_t frame, const std::vector<Transfer>& sends, const std::vector<Transfer>& receives);
 
   // Rank 0 receives every rank's stats (index = rank); other ranks get an empty vector.
   std::vector<RankFrameStats> gather(const RankFrameStats& mine);

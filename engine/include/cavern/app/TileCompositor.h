@@ -1,0 +1,37 @@
+// Puts sort-first tiles back together: every tile of a split wall, rendered here or on another rank, copied into the wall's image on the rank that shows it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "cavern/cluster/ClusterNode.h"
+#include "cavern/cluster/WallSplit.h"
+#include "cavern/frame/FrameRenderer.h"
+
+namespace cavern {
+
+class TileCompositor {
+public:
+  // One process: it renders every tile of `tiling` and shows every wall of `display`.
+  TileCompositor(const DisplayConfig& display, const TiledDisplay& tiling);
+  // A cluster rank: it renders node.ownTiles and shows node.shownWalls (node.tiling splits display).
+  TileCompositor(const DisplayConfig& display, ClusterNode& node);
+
+  // `tiles`: this process's frame at the tiles' full pixel size (views wall-major, then eye, in
+  // the order of the display it rendered); fills `walls` with the views of the walls it shows:
+  // each the wall's whole image and its own ViewSpec (computed from the frame's head, in double,
+  // as for an unsplit wall). On a cluster every rank calls it every frame (tiles travel to their
+  // wall's owner; a rank that sends nothing within the barrier timeout ends the job, named).
+  void compose(uint64_t frame, const Frame& tiles, Frame& walls);
+
+private:
+  const DisplayConfig* mDisplay;
+  const TiledDisplay* mTiling;
+  ClusterNode* mNode = nullptr;
+  std::vector<int> mRendered;     // per wall of the rendered display: its index in mTiling->tiled
+  std::vector<int> mShown;        // per wall shown: its index in *mDisplay
+  std::vector<int> mShownIndex;   // per wall of *mDisplay: its index in mShown, or -1
+  std::vector<std::vector<uint32_t>> mInbox;  // receive buffers, reused
+};
+
+}  // namespace cavern
