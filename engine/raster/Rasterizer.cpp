@@ -300,15 +300,40 @@ void ViewWork::transform(uint32_t index) noexcept {
 
 namespace {
 
+// Tiles of a record's bounding box that one of its edges does not exclude entirely.
+template <class Emit>
+void binRecord(const TriangleRecord& t, const ViewConstants& view, int tilesX, Emit&& emit) {
+  // Bounds are inside the viewport (non-negative): unsigned division is a shift.
+  const int tx0 = int(unsigned(t.bounds.x0) / TILE_SIZE), tx1 = int(unsigned(t.bounds.x1 - 1) / TILE_SIZE);
+  const int ty0 = int(unsigned(t.bounds.y0) / TILE_SIZE), ty1 = int(unsigned(t.bounds.y1 - 1) / TILE_SIZE);
+  if (tx0 == tx1 && ty0 == ty1) {
+    emit(uint32_t(ty0 * tilesX + tx0));
+    return;
+  }
+  for (int ty = ty0; ty <= ty1; ++ty)
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      const int x0 = std::max(tx * TILE_SIZE, t.bounds.x0), x1 = std::min((tx + 1) * TILE_SIZE, t.bounds.x1) - 1;
+      const int y0 = std::max(ty * TILE_SIZE, t.bounds.y0), y1 = std::min((ty + 1) * TILE_SIZE, t.bounds.y1) - 1;
+      bool outside = false;
+      for (int k = 0; k < 3 && !outside; ++k) {
+        const int64_t e = t.edgeC[k] + int64_t(x0 - t.originX) * t.edgeA[k] + int64_t(y0 - t.originY) * t.edgeB[k];
+        const int64_t dx = t.edgeA[k] * int64_t(x1 - x0), dy = t.edgeB[k] * int64_t(y1 - y0);
+        const int64_t reach = (std::abs(int64_t(t.edgeSubA[k])) + std::abs(int64_t(t.edgeSubB[k]))) * view.sampleReach;
+        outside = e + (dx > 0 ? dx : 0) + (dy > 0 ? dy : 0) + reach < 0;
+      }
+      if (!outside) emit(uint32_t(ty * tilesX + tx));
+    }
+}
+
 // Sets up a draw's triangles into a chunk's records (several for a clipped polygon). The cheap
 // rejections (outside, clipped, zero area, back face) run in one tight loop; survivors are set
 // up in place in the chunk's record slots, which keep their storage between renders (a record
 // is written whole by set-up, never cleared first).
 class TriangleSetup {
 public:
-  TriangleSetup(const ViewConstants& view, const DrawItem& draw, const DrawState& state, uint32_t drawIndex,
+  TriangleSetup(const ViewConstants& view, int tilesX, const DrawItem& draw, const DrawState& state, uint32_t drawIndex,
                 const TransformedVertex* vertices, Chunk& chunk) noexcept
-      : mView(view), mDraw(draw), mState(state), mDrawIndex(drawIndex), mVertices(vertices), mChunk(chunk),
+      : mView(view), mTilesX(tilesX), mDraw(draw), mState(state), mDrawIndex(drawIndex), mVertices(vertices), mChunk(chunk),
         mStats(chunk.stats), mCoverage(view.mode == ShadingMode::CoverageCount),
         mSingleSided(!mCoverage && !draw.material.doubleSided), mFrontSign(frontScreenSign(draw.mirrored)),
         mPerTriangleLight(!mCoverage && state.shading != ShadingModel::Phong) {}
@@ -317,10 +342,13 @@ public:
   void triangles(uint32_t first, uint32_t count) {
     uint64_t outside = 0, degenerate = 0, backfacing = 0;
     const uint32_t* idx = mDraw.indices + 3 * size_t(first);
+    const TransformedVertex* vertices = mVertices;
+    const bool singleSided = mSingleSided;
+    const int frontSign = mFrontSign;
     for (uint32_t index = first; index < first + count; ++index, idx += 3) {
-      const TransformedVertex& a = mVertices[idx[0]];
-      const TransformedVertex& b = mVertices[idx[1]];
-      const TransformedVertex& c = mVertices[idx[2]];
+      const TransformedVertex& a = vertices[idx[0]];
+      const TransformedVertex& b = vertices[idx[1]];
+      const TransformedVertex& c = vertices[idx[2]];
       if (a.outcode & b.outcode & c.outcode & OUT_REJECT_MASK) {
         ++outside;
         continue;
@@ -338,7 +366,7 @@ public:
         continue;
       }
       const int screenSign = area > 0 ? 1 : -1;
-      if (mSingleSided && screenSign != mFrontSign) {
+      if (singleSided && screenSign != frontSign) {
         ++backfacing;
         continue;
       }
@@ -445,6 +473,13 @@ private:
       lightTriangle(mState, t);
     else
       t.colour[0] = t.colour[1] = t.colour[2] = Vec4f(0.0f);  // unread; not left from an earlier record
+    // Binned while the record is in the cache: (tile, record) pairs in record order, counted per tile.
+    const uint32_t record = mChunk.recordCount;
+    binRecord(t, mView, mTilesX, [&](uint32_t tile) {
+      mChunk.pairTile.push_back(tile);
+      mChunk.pairRecord.push_back(record);
+      ++mChunk.tileStart[tile + 1];
+    });
     ++mChunk.recordCount;
   }
 
@@ -466,6 +501,7 @@ private:
   }
 
   const ViewConstants& mView;
+  int mTilesX;
   const DrawItem& mDraw;
   const DrawState& mState;
   uint32_t mDrawIndex;
@@ -476,30 +512,6 @@ private:
   int mFrontSign;
   bool mPerTriangleLight;
 };
-
-// Tiles of a record's bounding box that one of its edges does not exclude entirely.
-template <class Emit>
-void binRecord(const TriangleRecord& t, const ViewConstants& view, int tilesX, Emit&& emit) {
-  const int tx0 = t.bounds.x0 / TILE_SIZE, tx1 = (t.bounds.x1 - 1) / TILE_SIZE;
-  const int ty0 = t.bounds.y0 / TILE_SIZE, ty1 = (t.bounds.y1 - 1) / TILE_SIZE;
-  if (tx0 == tx1 && ty0 == ty1) {
-    emit(uint32_t(ty0 * tilesX + tx0));
-    return;
-  }
-  for (int ty = ty0; ty <= ty1; ++ty)
-    for (int tx = tx0; tx <= tx1; ++tx) {
-      const int x0 = std::max(tx * TILE_SIZE, t.bounds.x0), x1 = std::min((tx + 1) * TILE_SIZE, t.bounds.x1) - 1;
-      const int y0 = std::max(ty * TILE_SIZE, t.bounds.y0), y1 = std::min((ty + 1) * TILE_SIZE, t.bounds.y1) - 1;
-      bool outside = false;
-      for (int k = 0; k < 3 && !outside; ++k) {
-        const int64_t e = t.edgeC[k] + int64_t(x0 - t.originX) * t.edgeA[k] + int64_t(y0 - t.originY) * t.edgeB[k];
-        const int64_t dx = t.edgeA[k] * int64_t(x1 - x0), dy = t.edgeB[k] * int64_t(y1 - y0);
-        const int64_t reach = (std::abs(int64_t(t.edgeSubA[k])) + std::abs(int64_t(t.edgeSubB[k]))) * view.sampleReach;
-        outside = e + (dx > 0 ? dx : 0) + (dy > 0 ? dy : 0) + reach < 0;
-      }
-      if (!outside) emit(uint32_t(ty * tilesX + tx));
-    }
-}
 
 // A view's records (megabytes, written by set-up before any tile starts) are long gone from the
 // caches when a tile reads them, a sparse subset in increasing order that the hardware
@@ -525,19 +537,13 @@ void ViewWork::setup(uint32_t index) noexcept {
     // Room for a chunk's usual records up front: growing by doubling would copy the slots (and
     // fault in the copies) during the first frames.
     if (c.records.capacity() < CHUNK_TRIANGLES) c.records.reserve(CHUNK_TRIANGLES);
+    c.tileStart.assign(tileCount + 1, 0);  // counts per tile (at t + 1) while binning
     for (const Segment& s : c.segments) {
       if (invalid[s.draw]) continue;
       const DrawItem& d = job.draws[order[s.draw]];
-      TriangleSetup ts(constants, d, states[s.draw], s.draw, vertices.data() + vertexOffset[s.draw], c);
+      TriangleSetup ts(constants, tilesX, d, states[s.draw], s.draw, vertices.data() + vertexOffset[s.draw], c);
       ts.triangles(s.first, s.count);
     }
-    for (uint32_t r = 0; r < c.recordCount; ++r)
-      binRecord(c.records[r], constants, tilesX, [&](uint32_t tile) {
-        c.pairTile.push_back(tile);
-        c.pairRecord.push_back(r);
-      });
-    c.tileStart.assign(tileCount + 1, 0);
-    for (uint32_t t : c.pairTile) ++c.tileStart[t + 1];
     for (size_t t = 0; t < tileCount; ++t) c.tileStart[t + 1] += c.tileStart[t];
     c.tileRecords.resize(c.pairTile.size());
     std::vector<uint32_t>& cursor = c.pairTile;  // reused: becomes the write cursor per pair
