@@ -476,7 +476,8 @@ void rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const PixelRe
   uint32_t* const vis = buf.vis.data();
   int32_t sampleOffset[3] = {0, 0, 0};  // edge change from the pixel centre to the sample
   if (view.sampleReach != 0)               // else the sample is the centre
-    for (int k = 0; k < 3; ++k) sampleOffset[k] = t.edgeSubA[k] * view.sampleSubX[0] + t.edgeSubB[k] * view.sampleSubY[0];
+    for (int k = 0; k < 3; ++k)
+      sampleOffset[k] = t.edgeSubA[k] * view.sampleSubX[0] + t.edgeSubB[k] * view.sampleSubY[0];
   const float depthDx = float(t.depth[1]);
   const vf8 depthOffset = splat(float(t.depth[1] * view.sampleX[0] + t.depth[2] * view.sampleY[0]));
   const vf8 laneF = simd::laneIndex();

@@ -93,8 +93,9 @@ inline vf8 powHalfWhole(vf8 x, int e) noexcept {
 
 // One light's diffuse and specular terms. w: the view vector V scaled by |P| (-P, or +z where
 // P = 0) and wLen its length, so that H = L + V is parallel to L |P| + W: no division for V.
-__attribute__((always_inline)) inline void addLight8(const vf8 n[3], const vf8 w[3], vf8 wLen, const vf8 l[3], const vf8 radiance[3],
-                      const vf8 base[3], const ShadeContext& s, vf8 specular, vf8 rgb[3]) noexcept {
+__attribute__((always_inline)) inline void addLight8(const vf8 n[3], const vf8 w[3], vf8 wLen, const vf8 l[3],
+                                                    const vf8 radiance[3], const vf8 base[3], const ShadeContext& s,
+                                                    vf8 specular, vf8 rgb[3]) noexcept {
   const vf8 nDotL = n[0] * l[0] + n[1] * l[1] + n[2] * l[2];
   const vi8 lit = nDotL > splat(0.0f);
   if (!simd::bits(lit)) return;
@@ -116,8 +117,9 @@ __attribute__((always_inline)) inline void addLight8(const vf8 n[3], const vf8 w
 
 }  // namespace shade_detail
 
-__attribute__((always_inline)) inline void lightSurface8(const ShadeContext& s, const LightVectors8& lv, const simd::vf8 base[4],
-                          const simd::vf8 p[3], const simd::vf8 n[3], simd::vf8 out[4]) noexcept {
+__attribute__((always_inline)) inline void lightSurface8(const ShadeContext& s, const LightVectors8& lv,
+                                                        const simd::vf8 base[4], const simd::vf8 p[3],
+                                                        const simd::vf8 n[3], simd::vf8 out[4]) noexcept {
   using simd::splat;
   using simd::vf8;
   using simd::vi8;

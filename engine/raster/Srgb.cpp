@@ -6,9 +6,6 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
-#if defined(__AVX2__)
-#include <immintrin.h>
-#endif
 
 namespace cavern::raster {
 
@@ -29,14 +26,14 @@ std::array<float, 256> makeThresholds() {
 
 const std::array<float, 256> THRESHOLDS = makeThresholds();
 
-// A first guess indexed by a float's exponent and top MANTISSA_BITS mantissa bits, for floats in
-// [2^-13, 1) (below 2^-13 every code is 0: the first threshold is 1.5e-4). Within one bucket
-// the code rises by at most one (steepest: 0.88 codes per bucket just below 1, 0.8 at the end
-// of the linear segment), so one comparison with the next threshold completes it.
-constexpr int MANTISSA_BITS = 7;
-constexpr uint32_t LOWEST_BITS = 114u << 23;  // 2^-13
-constexpr uint32_t ONE_BITS = 127u << 23;     // 1.0f
-constexpr size_t GUESS_COUNT = (ONE_BITS - LOWEST_BITS) >> (23 - MANTISSA_BITS);
+// A first guess indexed by a float's exponent and top MANTISSA_BITS mantissa bits (SrgbSimd.h),
+// for floats in [2^-13, 1) (below 2^-13 every code is 0: the first threshold is 1.5e-4).
+// Within one bucket the code rises by at most one (steepest: 0.88 codes per bucket just below
+// 1, 0.8 at the end of the linear segment), so one comparison with the next threshold
+// completes it.
+using srgb_detail::GUESS_COUNT;
+using srgb_detail::LOWEST_BITS;
+using srgb_detail::MANTISSA_BITS;
 
 std::array<int32_t, GUESS_COUNT> makeGuesses() {
   std::array<int32_t, GUESS_COUNT> g{};
@@ -56,7 +53,7 @@ const std::array<int32_t, GUESS_COUNT> GUESSES = makeGuesses();
 // 1 << (23 - MANTISSA_BITS) when it lies beyond the bucket). For positive floats x >= t exactly
 // when bits(x) >= bits(t), so comparing the low bits inside the bucket is the threshold test:
 // one gather per channel instead of two.
-constexpr int IN_BUCKET_BITS = 23 - MANTISSA_BITS;
+using srgb_detail::IN_BUCKET_BITS;
 
 std::array<int32_t, GUESS_COUNT> makeEncodeTable() {
   std::array<int32_t, GUESS_COUNT> e{};
@@ -69,9 +66,9 @@ std::array<int32_t, GUESS_COUNT> makeEncodeTable() {
   return e;
 }
 
-const std::array<int32_t, GUESS_COUNT> ENCODE = makeEncodeTable();
-
 }  // namespace
+
+const std::array<int32_t, GUESS_COUNT> srgb_detail::ENCODE = makeEncodeTable();
 
 namespace {
 
@@ -106,44 +103,10 @@ uint32_t packSrgba8(const Vec4f& c) noexcept {
          uint32_t(encodeSrgb8(c.b)) << 16 | alpha << 24;
 }
 
-namespace {
-
-using simd::splat;
-using simd::splati;
-using simd::vf8;
-using simd::vi8;
-using simd::vu8;
-
-vi8 encode8(vf8 x) noexcept {
-  vi8 bitsX;
-  std::memcpy(&bitsX, &x, sizeof bitsX);
-  const vi8 inRange = (x >= splat(std::bit_cast<float>(LOWEST_BITS))) & (x < splat(1.0f));
-  const vi8 raw = (bitsX - int32_t(LOWEST_BITS)) >> IN_BUCKET_BITS;
-  const vi8 index = inRange ? raw : splati(0);
-  vi8 entry;
-#if defined(__AVX2__)
-  entry = (vi8)_mm256_i32gather_epi32(ENCODE.data(), (__m256i)index, 4);
-#else
-  for (int j = 0; j < simd::LANES; ++j) entry[j] = ENCODE[size_t(index[j])];
-#endif
-  const vi8 inBucket = bitsX & ((1 << IN_BUCKET_BITS) - 1);
-  const vi8 code = (entry & 255) + ((inBucket >= (entry >> 8)) & 1);
-  return inRange ? code : ((x >= splat(1.0f)) & 255);
-}
-
-}  // namespace
-
-vu8 packSrgba8x8(const vf8 rgba[4]) noexcept {
-  const vf8 a = simd::vmin(simd::vmax(rgba[3], splat(0.0f)), splat(1.0f));
-  // NaN alpha: vmax(NaN, 0) keeps 0 (the comparison fails), like the scalar clamp.
-  const vi8 alpha = __builtin_convertvector(a * splat(255.0f) + splat(0.5f), vi8);
-  return (vu8)(encode8(rgba[0]) | (encode8(rgba[1]) << 8) | (encode8(rgba[2]) << 16) | (alpha << 24));
-}
-
 void packSrgba8x8Arrays(const float rgba[4][8], uint32_t out[8]) noexcept {
-  vf8 v[4];
+  simd::vf8 v[4];
   for (int c = 0; c < 4; ++c) std::memcpy(&v[c], rgba[c], sizeof v[c]);
-  const vu8 packed = packSrgba8x8(v);
+  const simd::vu8 packed = packSrgba8x8(v);
   std::memcpy(out, &packed, sizeof packed);
 }
 
