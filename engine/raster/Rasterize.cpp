@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "ShadeSimd.h"
 #include "Simd.h"
 #include "Srgb.h"
 #include "SrgbSimd.h"
