@@ -16,6 +16,9 @@ constexpr int64_t HALF = SUBPIXEL_ONE / 2;
 int64_t floorDivOne(int64_t a) noexcept { return a >> SUBPIXEL_BITS; }
 int64_t ceilDivOne(int64_t a) noexcept { return -((-a) >> SUBPIXEL_BITS); }
 
+typedef double vd4 __attribute__((vector_size(32)));
+vd4 splatd(double a) noexcept { return vd4{a, a, a, a}; }
+
 int clampInt(int64_t v, int lo, int hi) noexcept { return int(v < lo ? lo : (v > hi ? hi : v)); }
 
 }  // namespace
@@ -102,26 +105,35 @@ SetupResult setupWithArea(const V& a, const V& b, const V& c, int64_t area, int 
   }
   const double ox = t.originX + 0.5, oy = t.originY + 0.5;
   const double invArea = 1.0 / areaD;
-  t.depth[0] = t.depth[1] = t.depth[2] = 0.0;
+  // lambda_k is 1 at vertex k and 0 on the opposite edge (k1, k2) = (k + 1, k + 2) mod 3: the
+  // three k in the lanes of one vector (each lane the scalar formula, so bit for bit the same).
+  // (Lane 3 repeats lane 0: a zero there makes GCC emit a register-to-register vmovq, which
+  // valgrind 3.19 cannot decode, and the benchmarks count instructions under callgrind.)
+  const vd4 X1 = {qx[1], qx[2], qx[0], qx[1]}, X2 = {qx[2], qx[0], qx[1], qx[2]};
+  const vd4 Y1 = {qy[1], qy[2], qy[0], qy[1]}, Y2 = {qy[2], qy[0], qy[1], qy[2]};
+  const vd4 OX = splatd(ox), OY = splatd(oy), IA = splatd(invArea);
+  const vd4 lambdaAtOrigin = ((X1 - OX) * (Y2 - OY) - (X2 - OX) * (Y1 - OY)) * IA;
+  const vd4 lambdaDx = (Y1 - Y2) * IA;
+  const vd4 lambdaDy = (X2 - X1) * IA;
+  const vd4 invW = {v[0]->invW, v[1]->invW, v[2]->invW, v[0]->invW};
+  const vd4 depth = {v[0]->depth, v[1]->depth, v[2]->depth, v[0]->depth};
+  const vd4 q0 = lambdaAtOrigin * invW, q1 = lambdaDx * invW, q2 = lambdaDy * invW;
+  const vd4 d0 = lambdaAtOrigin * depth, d1 = lambdaDx * depth, d2 = lambdaDy * depth;
+  for (int k = 0; k < 3; ++k) {
+    t.q[k][0] = q0[k];
+    t.q[k][1] = q1[k];
+    t.q[k][2] = q2[k];
+  }
+  // Summed in vertex order from 0.0, as a scalar loop would.
+  t.depth[0] = ((0.0 + d0[0]) + d0[1]) + d0[2];
+  t.depth[1] = ((0.0 + d1[0]) + d1[1]) + d1[2];
+  t.depth[2] = ((0.0 + d2[0]) + d2[1]) + d2[2];
   float depthMin = 0, depthMax = 0;
   for (int k = 0; k < 3; ++k) {
-    const int k1 = k == 2 ? 0 : k + 1, k2 = k == 0 ? 2 : k - 1;
-    // lambda_k is 1 at vertex k and 0 on the opposite edge (k1, k2).
-    const double lambdaAtOrigin =
-        ((qx[k1] - ox) * (qy[k2] - oy) - (qx[k2] - ox) * (qy[k1] - oy)) * invArea;
-    const double lambdaDx = (qy[k1] - qy[k2]) * invArea;
-    const double lambdaDy = (qx[k2] - qx[k1]) * invArea;
-    const V& p = *v[k];
-    t.q[k][0] = lambdaAtOrigin * p.invW;
-    t.q[k][1] = lambdaDx * p.invW;
-    t.q[k][2] = lambdaDy * p.invW;
-    t.depth[0] += lambdaAtOrigin * p.depth;
-    t.depth[1] += lambdaDx * p.depth;
-    t.depth[2] += lambdaDy * p.depth;
-    const float depthF = float(p.depth);
+    const float depthF = float(v[k]->depth);
     depthMin = k == 0 || depthF < depthMin ? depthF : depthMin;
     depthMax = k == 0 || depthF > depthMax ? depthF : depthMax;
-    std::memcpy(t.varyings[k], &p.varyings[0], sizeof t.varyings[k]);
+    std::memcpy(t.varyings[k], &v[k]->varyings[0], sizeof t.varyings[k]);
   }
   t.depthMin = depthMin;
   t.depthMax = depthMax;

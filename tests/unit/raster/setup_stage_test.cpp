@@ -1,0 +1,144 @@
+// White-box test of triangle set-up (engine/raster/Setup.cpp): the record's bounds, exact edge
+// functions (top-left rule folded in) and double interpolation planes equal, bit for bit, the
+// formulas of the spec evaluated here one scalar at a time, for both entry points (clipped
+// vertices and transformed vertices), both windings and random sub-pixel positions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "../../../engine/raster/Setup.h"
+#include "RasterTestUtil.h"
+
+namespace rastertest {
+namespace {
+
+ViewConstants viewConstants(int width, int height) {
+  ViewConstants c;
+  c.width = width;
+  c.height = height;
+  c.guardX = 2.0 * GUARD_BAND_PX / width;
+  c.guardY = 2.0 * GUARD_BAND_PX / height;
+  return c;
+}
+
+template <class T>
+bool sameBits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+int64_t floorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// The record fields set-up must produce for (a, b, c) with positive snapped area (already
+// ordered), evaluated term by term as the spec writes them.
+void expectRecord(const TransformedVertex* v[3], const ViewConstants& view, const TriangleRecord& t) {
+  int64_t minX = v[0]->sx, maxX = minX, minY = v[0]->sy, maxY = minY;
+  for (int i = 1; i < 3; ++i) {
+    minX = std::min<int64_t>(minX, v[i]->sx);
+    maxX = std::max<int64_t>(maxX, v[i]->sx);
+    minY = std::min<int64_t>(minY, v[i]->sy);
+    maxY = std::max<int64_t>(maxY, v[i]->sy);
+  }
+  const int64_t half = SUB / 2;
+  auto clampTo = [](int64_t x, int hi) { return int(std::clamp<int64_t>(x, 0, hi)); };
+  EXPECT_EQ(t.bounds.x0, clampTo(-floorDiv(-(minX - half), SUB), view.width));
+  EXPECT_EQ(t.bounds.x1, clampTo(floorDiv(maxX - half, SUB) + 1, view.width));
+  EXPECT_EQ(t.bounds.y0, clampTo(-floorDiv(-(minY - half), SUB), view.height));
+  EXPECT_EQ(t.bounds.y1, clampTo(floorDiv(maxY - half, SUB) + 1, view.height));
+  EXPECT_EQ(t.originX, t.bounds.x0);
+  EXPECT_EQ(t.originY, t.bounds.y0);
+  const int64_t osx = SUB * t.originX + half, osy = SUB * t.originY + half;
+  for (int k = 0; k < 3; ++k) {
+    const TransformedVertex& p = *v[k];
+    const TransformedVertex& q = *v[(k + 1) % 3];
+    const int64_t dx = int64_t(q.sx) - p.sx, dy = int64_t(q.sy) - p.sy;
+    const bool topLeft = dy < 0 || (dy == 0 && dx > 0);
+    EXPECT_EQ(t.edgeC[k], dx * (osy - p.sy) - dy * (osx - p.sx) - (topLeft ? 0 : 1));
+    EXPECT_EQ(t.edgeA[k], -dy * SUB);
+    EXPECT_EQ(t.edgeB[k], dx * SUB);
+    EXPECT_EQ(t.edgeSubA[k], int32_t(-dy));
+    EXPECT_EQ(t.edgeSubB[k], int32_t(dx));
+  }
+  double qx[3], qy[3];
+  for (int k = 0; k < 3; ++k) {
+    qx[k] = v[k]->px;
+    qy[k] = v[k]->py;
+  }
+  double area = (qx[1] - qx[0]) * (qy[2] - qy[0]) - (qx[2] - qx[0]) * (qy[1] - qy[0]);
+  if (!(area > 0.0) || !std::isfinite(area)) {
+    for (int k = 0; k < 3; ++k) {
+      qx[k] = double(v[k]->sx) / double(SUB);
+      qy[k] = double(v[k]->sy) / double(SUB);
+    }
+    area = (qx[1] - qx[0]) * (qy[2] - qy[0]) - (qx[2] - qx[0]) * (qy[1] - qy[0]);
+  }
+  const double ox = t.originX + 0.5, oy = t.originY + 0.5, invArea = 1.0 / area;
+  double depth[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; ++k) {
+    const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    const double l0 = ((qx[k1] - ox) * (qy[k2] - oy) - (qx[k2] - ox) * (qy[k1] - oy)) * invArea;
+    const double lx = (qy[k1] - qy[k2]) * invArea;
+    const double ly = (qx[k2] - qx[k1]) * invArea;
+    EXPECT_TRUE(sameBits(t.q[k][0], l0 * v[k]->invW));
+    EXPECT_TRUE(sameBits(t.q[k][1], lx * v[k]->invW));
+    EXPECT_TRUE(sameBits(t.q[k][2], ly * v[k]->invW));
+    depth[0] += l0 * v[k]->depth;
+    depth[1] += lx * v[k]->depth;
+    depth[2] += ly * v[k]->depth;
+    for (int m = 0; m < VARYING_COUNT; ++m) EXPECT_TRUE(sameBits(t.varyings[k][m], v[k]->varyings[m]));
+  }
+  for (int j = 0; j < 3; ++j) EXPECT_TRUE(sameBits(t.depth[j], depth[j]));
+  const float d[3] = {float(v[0]->depth), float(v[1]->depth), float(v[2]->depth)};
+  EXPECT_EQ(t.depthMin, std::min({d[0], d[1], d[2]}));
+  EXPECT_EQ(t.depthMax, std::max({d[0], d[1], d[2]}));
+}
+
+TEST(SetupStage, RecordsMatchTheScalarFormulasForBothEntryPoints) {
+  std::mt19937 rng(11);
+  const ViewConstants view = viewConstants(640, 480);
+  std::uniform_real_distribution<double> pos(-40.0, 680.0), size(0.2, 90.0), unit(-1.0, 1.0);
+  int checked = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    TransformedVertex tv[3];
+    const double cx = pos(rng), cy = pos(rng), s = trial % 10 == 0 ? 2000.0 : size(rng);
+    for (int i = 0; i < 3; ++i) {
+      TransformedVertex& v = tv[i];
+      v.px = cx + s * unit(rng);
+      v.py = cy + s * unit(rng);
+      // Snapped slightly apart from the unsnapped position now and then (slivers whose snapped
+      // and unsnapped areas disagree take the snapped planes).
+      v.sx = int32_t(std::nearbyint(v.px * SUB)) + (trial % 7 == 0 ? int32_t(i) - 1 : 0);
+      v.sy = int32_t(std::nearbyint(v.py * SUB));
+      const double w = 0.5 + 3.0 * std::fabs(unit(rng));
+      v.invW = 1.0 / w;
+      v.depth = 0.1 / w;
+      for (int m = 0; m < VARYING_COUNT; ++m) v.varyings[m] = float(unit(rng));
+    }
+    const TransformedVertex &a = tv[0], &b = tv[1], &c = tv[2];
+    const int64_t area = (int64_t(b.sx) - a.sx) * (int64_t(c.sy) - a.sy) - (int64_t(c.sx) - a.sx) * (int64_t(b.sy) - a.sy);
+    if (area == 0) continue;
+    TriangleRecord fromTransformed, fromClipped;
+    const SetupResult r1 = setupTransformedTriangle(a, b, c, area, view, fromTransformed);
+    SetupVertex sv[3];
+    for (int i = 0; i < 3; ++i) sv[i] = SetupVertex{tv[i].sx, tv[i].sy, tv[i].px, tv[i].py, tv[i].invW, tv[i].depth, tv[i].varyings};
+    int sign = 0;
+    const SetupResult r2 = setupTriangle(sv[0], sv[1], sv[2], 0, view, sign, fromClipped);
+    ASSERT_EQ(r1, r2);
+    EXPECT_EQ(sign, area > 0 ? 1 : -1);
+    if (r1 != SetupResult::Ok) {
+      EXPECT_EQ(r1, SetupResult::NoSamples);
+      continue;
+    }
+    const TransformedVertex* ordered[3] = {&a, area > 0 ? &b : &c, area > 0 ? &c : &b};
+    SCOPED_TRACE(testing::Message() << "trial " << trial);
+    expectRecord(ordered, view, fromTransformed);
+    expectRecord(ordered, view, fromClipped);
+    EXPECT_EQ(fromTransformed.small, fromClipped.small);
+    ++checked;
+  }
+  EXPECT_GT(checked, 2000);
+}
+
+}  // namespace
+}  // namespace rastertest
