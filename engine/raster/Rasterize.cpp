@@ -469,8 +469,9 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
 // the nearest triangle's index into the visibility buffer; the tile's visible pixels are shaded
 // once each when the tile is finished (resolveVisibility). Edge values run in 32-bit lanes
 // stepped by one add per row wherever they fit (small triangles everywhere, others per 8x8
-// block); row depths come from double, as in rasterizeSamples.
-void rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const PixelRect& r, uint32_t visIndex) noexcept {
+// block); row depths come from double, as in rasterizeSamples. Returns how many pixels passed
+// the depth test (a bound on how many stay visible).
+uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const PixelRect& r, uint32_t visIndex) noexcept {
   const ViewConstants& view = *tile.view;
   TileBuffers& buf = *tile.buffers;
   float* const depth = buf.depth.data();
@@ -557,7 +558,7 @@ void rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const PixelRe
       fragments += uint64_t(std::popcount(passBits));
     }
     tile.fragments += fragments;
-    return;
+    return uint32_t(fragments);
   }
   if (t.small && r.x1 - r.x0 <= simd::LANES) {
     // At most eight pixels wide (most of a detailed model): one lane run per row across its box.
@@ -573,7 +574,7 @@ void rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const PixelRe
       depthRow(li, cov, float(zX + t.depth[2] * double(y - t.originY)));
     }
     tile.fragments += fragments;
-    return;
+    return uint32_t(fragments);
   }
   // Larger: 8x8 blocks with trivial reject / accept per whole block (a superset of the clipped
   // part, so both stay conservative; block-corner offsets of each edge precomputed; edge values
@@ -671,6 +672,7 @@ void rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const PixelRe
     }
   }
   tile.fragments += fragments;
+  return uint32_t(fragments);
 }
 
 }  // namespace
@@ -683,7 +685,7 @@ void rasterizeInTile(const TriangleRecord& t, const DrawState& d, TileContext& t
   if (tile.view->samples == 1 && lit && d.alphaMode == AlphaMode::Opaque) {
     buf.visTriangles.push_back(&t);
     buf.visStates.push_back(&d);
-    rasterizeDeferred(t, tile, r, uint32_t(buf.visTriangles.size() - 1));
+    buf.visPassed.push_back(rasterizeDeferred(t, tile, r, uint32_t(buf.visTriangles.size() - 1)));
     return;
   }
   // Blending reads the colour below: the deferred surfaces must be shaded first.
@@ -736,27 +738,18 @@ void resolveVisibility(TileContext& tile) noexcept {
   TileBuffers& buf = *tile.buffers;
   const size_t n = buf.visTriangles.size();
   if (n == 0) return;
-  // Counting sort of the tile's visible pixels by triangle, then each triangle's pixels shaded
-  // eight at a time: every visible pixel exactly once, whatever the overdraw. The scans read
-  // eight pixels at a time (columns past the tile's width are never written: NO_VISIBLE) and
-  // handle the lanes of one triangle together (compressStore): the cost is per triangle present
-  // in a run of eight, not per pixel. Each triangle's list has LANES slots of slack after it, so
-  // a compressStore's unspecified slots never reach the next list.
-  buf.visStart.assign(n + 1, 0);
+  // The tile's visible pixels sorted by triangle into lists, then each triangle's pixels shaded
+  // eight at a time: every visible pixel exactly once, whatever the overdraw. A triangle's list
+  // has room for every pixel it passed the depth test at (its visible ones are among them) and
+  // LANES slots of slack, so the lists need no counting pass and a compressStore's unspecified
+  // slots never reach the next list. The scan reads eight pixels at a time (columns past the
+  // tile's width are never written: NO_VISIBLE) and handles the lanes of one triangle together:
+  // the cost is per triangle present in a run of eight, not per pixel.
+  buf.visStart.resize(n + 1);
+  buf.visStart[0] = 0;
+  for (size_t k = 0; k < n; ++k) buf.visStart[k + 1] = buf.visStart[k] + buf.visPassed[k] + simd::LANES;
   const int w = tile.rect.x1 - tile.rect.x0, h = tile.rect.y1 - tile.rect.y0;
   const vu8 none = vu8{0, 0, 0, 0, 0, 0, 0, 0} + NO_VISIBLE;
-  uint32_t* start = buf.visStart.data() + 1;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; x += simd::LANES) {
-      const vu8 v = simd::loadu(buf.vis.data() + size_t(y) * TILE_SIZE + size_t(x));
-      for (uint32_t used = simd::bits((vi8)(v != none)); used;) {
-        const uint32_t k = v[std::countr_zero(used)];
-        const uint32_t mine = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k)));
-        start[k] += uint32_t(std::popcount(mine));
-        used &= ~mine;
-      }
-    }
-  for (size_t k = 0; k < n; ++k) buf.visStart[k + 1] += buf.visStart[k] + simd::LANES;
   buf.visFill.assign(buf.visStart.begin(), buf.visStart.end() - 1);
   buf.visPixels.resize(buf.visStart[n]);
   uint32_t* pixels = buf.visPixels.data();
@@ -796,6 +789,7 @@ void resolveVisibility(TileContext& tile) noexcept {
   }
   buf.visTriangles.clear();
   buf.visStates.clear();
+  buf.visPassed.clear();
 }
 
 }  // namespace cavern::raster

@@ -25,6 +25,7 @@ struct TileBuffers {
   std::vector<uint32_t> vis;  // TILE_PIXELS
   std::vector<const TriangleRecord*> visTriangles;
   std::vector<const DrawState*> visStates;
+  std::vector<uint32_t> visPassed;  // per entry: pixels that passed its depth test
   std::vector<uint32_t> visStart, visFill;  // resolveVisibility's counting sort
   std::vector<uint32_t> visPixels;
 

@@ -26,6 +26,7 @@ void clearTileBuffers(const ViewConstants& view, uint32_t clearColour, const Pix
   // (never, short of a bug) would need more than the bookkeeping reset.
   b.visTriangles.clear();
   b.visStates.clear();
+  b.visPassed.clear();
   std::fill(std::begin(b.blockMin), std::end(b.blockMin), 0.0f);
 }
 
