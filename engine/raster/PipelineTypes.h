@@ -47,7 +47,8 @@ struct TransformedVertex {
   // VARYING_* layout: eye position (eye frame, metres), eye normal (eye frame, not normalized;
   // zero when the draw has no normals), uv.
   float varyings[VARYING_COUNT] = {};
-  Vec4f clip{0.0f};         // clip frame of the view
+  // No clip-frame position: only clipped triangles need it, and they recompute it from the
+  // model position (VertexTransform.h's clipFromModelPoint, bit-identical to the stage's lanes).
 };
 
 // A vertex inside the clipper and triangle set-up (double: intersections must be reproducible).

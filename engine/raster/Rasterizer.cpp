@@ -8,6 +8,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "Srgb.h"
 #include "Transform.h"
 #include "cavern/raster/SamplePattern.h"
+#include "cavern/raster/VertexTransform.h"
 
 namespace cavern::raster {
 
@@ -66,12 +68,12 @@ void addStats(Stats& to, const Stats& s) noexcept {
   to.nsResolve += s.nsResolve;
 }
 
-ClipVertex toClipVertex(const TransformedVertex& v) noexcept {
+ClipVertex toClipVertex(const Vec4f& clip, const TransformedVertex& v) noexcept {
   ClipVertex c;
-  c.x = v.clip.x;
-  c.y = v.clip.y;
-  c.z = v.clip.z;
-  c.w = v.clip.w;
+  c.x = clip.x;
+  c.y = clip.y;
+  c.z = clip.z;
+  c.w = clip.w;
   for (int m = 0; m < VARYING_COUNT; ++m) c.varyings[m] = v.varyings[m];
   return c;
 }
@@ -355,7 +357,7 @@ public:
       }
       const uint32_t clipPlanes = (a.outcode | b.outcode | c.outcode) & OUT_CLIP_MASK;
       if (clipPlanes) {
-        clipped(index, a, b, c, clipPlanes);
+        clipped(index, idx, a, b, c, clipPlanes);
         continue;
       }
       // Facing and zero area from the snapped positions first: back faces (half the triangles
@@ -406,10 +408,17 @@ private:
   // Part of the triangle is outside the near plane or the guard band: its facing comes from
   // the homogeneous orientation (projected areas mean nothing across w = 0), and every piece
   // of the clipped polygon must keep it (a piece flipped by snapping is a sliver: dropped).
-  [[gnu::noinline]] void clipped(uint32_t index, const TransformedVertex& a, const TransformedVertex& b,
-                                 const TransformedVertex& c, uint32_t clipPlanes) {
+  [[gnu::noinline]] void clipped(uint32_t index, const uint32_t* idx, const TransformedVertex& a,
+                                 const TransformedVertex& b, const TransformedVertex& c, uint32_t clipPlanes) {
     ++mStats.trianglesClipped;
-    const double orientation = homogeneousOrientation(a.clip, b.clip, c.clip);
+    // The clip-frame positions exactly as the transform stage computed them.
+    if (!mClipFromModel) mClipFromModel = drawClipFromModel(mDraw, mView.clipFromEye);
+    Vec4f clip[3];
+    for (int i = 0; i < 3; ++i) {
+      const float* p = mDraw.positions + 3 * size_t(idx[i]);
+      clip[i] = clipFromModelPoint(*mClipFromModel, Vec3f(p[0], p[1], p[2]));
+    }
+    const double orientation = homogeneousOrientation(clip[0], clip[1], clip[2]);
     if (orientation == 0.0 || !std::isfinite(orientation)) {
       ++mStats.trianglesDegenerate;
       return;
@@ -420,9 +429,9 @@ private:
       return;
     }
     ClipVertex poly[CLIP_CAPACITY];
-    poly[0] = toClipVertex(a);
-    poly[1] = toClipVertex(b);
-    poly[2] = toClipVertex(c);
+    poly[0] = toClipVertex(clip[0], a);
+    poly[1] = toClipVertex(clip[1], b);
+    poly[2] = toClipVertex(clip[2], c);
     if (mState.flatNormals) {
       const Vec3f n = faceNormal(a, b, c);
       for (int i = 0; i < 3; ++i)
@@ -506,6 +515,7 @@ private:
   const DrawState& mState;
   uint32_t mDrawIndex;
   const TransformedVertex* mVertices;
+  std::optional<Mat4f> mClipFromModel;  // computed by the first clipped triangle
   Chunk& mChunk;
   Stats& mStats;
   bool mCoverage, mSingleSided;

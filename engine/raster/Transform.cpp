@@ -177,12 +177,10 @@ struct BatchConstants {
   vi4 header[4] = {code, sx, sy, vi4{}};
   vf4 position[4] = {eye[0], eye[1], eye[2], normal[0]};
   vf4 rest[4] = {normal[1], normal[2], uv[0], uv[1]};
-  vf4 clipOf[4] = {clip[0], clip[1], clip[2], clip[3]};
   vd4 screen[4] = {px, py, invW, depth};
   transpose(header);
   transpose(position);
   transpose(rest);
-  transpose(clipOf);
   transpose(screen);
   static_assert(offsetof(TransformedVertex, outcode) == 0 && offsetof(TransformedVertex, sx) == 4 &&
                 offsetof(TransformedVertex, sy) == 8 &&
@@ -195,7 +193,6 @@ struct BatchConstants {
     std::memcpy(&v.px, &screen[i], sizeof screen[i]);
     std::memcpy(v.varyings, &position[i], sizeof position[i]);
     std::memcpy(v.varyings + 4, &rest[i], sizeof rest[i]);
-    std::memcpy(&v.clip, &clipOf[i], sizeof clipOf[i]);
   }
   const vi4 bad = ~allFinite & (vi4{0, 1, 2, 3} < lanes);
   uint64_t halves[2];
