@@ -45,6 +45,7 @@ struct TriangleInTile {
   // The shading constants splat to eight lanes (set by prepareTriangleInTile when shading):
   // q planes, and per vertex the varyings (those the draw uses) and colours (Gouraud, Flat).
   vf8 qTile8[3], qDx8[3], qDy8[3];
+  vf8 flip8;  // -1 for a back face (its normals are flipped to the rendered side), else 1
   vf8 varying8[3][VARYING_COUNT];
   vf8 colour8[3][4];
   const LightVectors8* lights = nullptr;  // splatLights(d.shade)
@@ -83,26 +84,26 @@ struct Shaded {
 // Inlined into its callers: their Shaded stays in registers unless the surface is written.
 __attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, vf8 fx, vf8 fy, uint32_t active,
                                                      Shaded& out) noexcept {
-  const TriangleRecord& t = *c.t;
   const DrawState& d = *c.d;
   vf8 q[3];
   for (int k = 0; k < 3; ++k) q[k] = simd::vmax(c.qTile8[k] + fx * c.qDx8[k] + fy * c.qDy8[k], splat(0.0f));
   vf8 sum = q[0] + q[1] + q[2];
   const vi8 degenerate = !(sum > splat(0.0f));
-  for (int k = 0; k < 3; ++k) q[k] = simd::select(degenerate, splat(1.0f), q[k]);
-  sum = simd::select(degenerate, splat(3.0f), sum);
+  if (simd::bits(degenerate)) {  // rare (pixels on a degenerate plane): equal weights there
+    for (int k = 0; k < 3; ++k) q[k] = simd::select(degenerate, splat(1.0f), q[k]);
+    sum = simd::select(degenerate, splat(3.0f), sum);
+  }
   const vf8 inv = splat(1.0f) / sum;
   const vf8 b[3] = {q[0] * inv, q[1] * inv, q[2] * inv};
   auto varying = [&](int m) { return b[0] * c.varying8[0][m] + b[1] * c.varying8[1][m] + b[2] * c.varying8[2][m]; };
   const bool needGeometry = (c.phong && !d.shade.unlit) || c.view->writeSurface;
   if (needGeometry) {
     for (int i = 0; i < 3; ++i) out.position[i] = varying(VARYING_EYE_POSITION + i);
-    const vf8 flip = splat(t.backFacing ? -1.0f : 1.0f);
     vf8 n[3];
     for (int i = 0; i < 3; ++i) n[i] = varying(VARYING_EYE_NORMAL + i);
     const vf8 len = simd::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     const vi8 ok = (len > splat(0.0f)) & (len < splat(INFINITY));
-    const vf8 scale = flip / simd::select(ok, len, splat(1.0f));
+    const vf8 scale = c.flip8 / simd::select(ok, len, splat(1.0f));
     for (int i = 0; i < 3; ++i) out.normal[i] = n[i] * scale;
     if ((simd::bits(ok) & active) != active) {
       // A zero or non-finite normal faces the eye instead.
@@ -278,6 +279,7 @@ void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const Ti
     c.qDx8[k] = splat(c.qDx[k]);
     c.qDy8[k] = splat(c.qTileDy[k]);
   }
+  c.flip8 = splat(t.backFacing ? -1.0f : 1.0f);
   // Only the varyings and colours shadeLanes reads.
   const bool geometry = (c.phong && !d.shade.unlit) || view.writeSurface;
   const bool uv = c.textured || view.writeSurface;

@@ -1,6 +1,7 @@
 // Shading stage: per-pixel Blinn-Phong with a directional and a point light, textured base colour.
 #include "Shade.h"
 
+#include <bit>
 #include <cmath>
 
 #include "TextureSampler.h"
@@ -33,6 +34,8 @@ ShadeContext makeShadeContext(const Lights& lights, const Material& material, bo
   if (material.shininess >= 1.0f && material.shininess <= float(MAX_WHOLE_SHININESS) &&
       material.shininess == std::floor(material.shininess))
     s.wholeShininess = int(material.shininess);
+  if (const int half = s.wholeShininess >> 1; s.wholeShininess == 1 || (half > 0 && (half & (half - 1)) == 0))
+    s.halfPowerSquarings = half > 0 ? std::countr_zero(unsigned(half)) : 0;
   s.unlit = material.unlit;
   return s;
 }

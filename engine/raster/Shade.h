@@ -22,6 +22,7 @@ struct ShadeContext {
   // 1, the defaults 32 and 64), else 0: the per-pixel power is then exact multiplies (and one
   // square root for odd exponents) instead of the exp2/log2 polynomials.
   int wholeShininess = 0;
+  int halfPowerSquarings = -1;  // m where wholeShininess / 2 (rounded down) is 2^m, else -1
   bool unlit = false;
 };
 

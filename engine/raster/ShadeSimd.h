@@ -41,9 +41,15 @@ using simd::vf8;
 using simd::vi8;
 
 // x^(e / 2) for x in [0, 1] and a whole e >= 1: sqrt(x) for the odd half, then x^floor(e / 2)
-// by squaring.
-inline vf8 powHalfWhole(vf8 x, int e) noexcept {
+// by squaring. squarings >= 0 when floor(e / 2) is 2^squarings (1, 32 and 64 are): then a plain
+// run of squarings (the same products as the general loop).
+inline vf8 powHalfWhole(vf8 x, int e, int squarings) noexcept {
   vf8 r = (e & 1) ? simd::sqrt(x) : splat(1.0f);
+  if (squarings >= 0) {
+    if (e == 1) return r;
+    for (int i = 0; i < squarings; ++i) x = x * x;
+    return (e & 1) ? r * x : x;
+  }
   bool first = !(e & 1);
   for (int k = e >> 1; k; k >>= 1) {
     if (k & 1) {
@@ -71,7 +77,7 @@ __attribute__((always_inline)) inline void addLight8(const vf8 n[3], const vf8 w
     const vf8 nh = n[0] * h[0] + n[1] * h[1] + n[2] * h[2];
     const vi8 ok = (hh > splat(0.0f)) & (nh > splat(0.0f));
     const vf8 cos2 = simd::vmin(nh * nh / simd::select(ok, hh, splat(1.0f)), splat(1.0f));
-    const vf8 power = s.wholeShininess ? powHalfWhole(cos2, s.wholeShininess)
+    const vf8 power = s.wholeShininess ? powHalfWhole(cos2, s.wholeShininess, s.halfPowerSquarings)
                                        : simd::powUnit(cos2, 0.5f * s.shininess);
     spec = simd::select(ok, specular * power, splat(0.0f));
   }
