@@ -685,9 +685,9 @@ void rasterizeInTile(const TriangleRecord& t, const DrawState& d, TileContext& t
   TileBuffers& buf = *tile.buffers;
   const bool lit = tile.view->mode == ShadingMode::Lit;
   if (tile.view->samples == 1 && lit && d.alphaMode == AlphaMode::Opaque) {
-    buf.visTriangles.push_back(&t);
-    buf.visStates.push_back(&d);
-    buf.visPassed.push_back(rasterizeDeferred(t, tile, r, uint32_t(buf.visTriangles.size() - 1)));
+    const uint32_t index = uint32_t(buf.visTriangles.size());
+    buf.visTriangles.push_back(TileBuffers::Deferred{&t, &d, 0});
+    buf.visTriangles.back().passed = rasterizeDeferred(t, tile, r, index);
     return;
   }
   // Blending reads the colour below: the deferred surfaces must be shaded first.
@@ -749,7 +749,7 @@ void resolveVisibility(TileContext& tile) noexcept {
   // the cost is per triangle present in a run of eight, not per pixel.
   buf.visStart.resize(n + 1);
   buf.visStart[0] = 0;
-  for (size_t k = 0; k < n; ++k) buf.visStart[k + 1] = buf.visStart[k] + buf.visPassed[k] + simd::LANES;
+  for (size_t k = 0; k < n; ++k) buf.visStart[k + 1] = buf.visStart[k] + buf.visTriangles[k].passed + simd::LANES;
   const int w = tile.rect.x1 - tile.rect.x0, h = tile.rect.y1 - tile.rect.y0;
   const vu8 none = vu8{0, 0, 0, 0, 0, 0, 0, 0} + NO_VISIBLE;
   buf.visFill.assign(buf.visStart.begin(), buf.visStart.end() - 1);
@@ -778,8 +778,8 @@ void resolveVisibility(TileContext& tile) noexcept {
   for (size_t k = 0; k < n; ++k) {
     const uint32_t first = buf.visStart[k], last = buf.visFill[k];
     if (first == last) continue;
-    const TriangleRecord& t = *buf.visTriangles[k];
-    const DrawState& d = *buf.visStates[k];
+    const TriangleRecord& t = *buf.visTriangles[k].triangle;
+    const DrawState& d = *buf.visTriangles[k].draw;
     if (&d != lightsOf) {
       splatLights(d.shade, lights);
       lightsOf = &d;
@@ -790,8 +790,6 @@ void resolveVisibility(TileContext& tile) noexcept {
       shadeVisible(c, pixels + i, last - i < uint32_t(simd::LANES) ? int(last - i) : simd::LANES, tile);
   }
   buf.visTriangles.clear();
-  buf.visStates.clear();
-  buf.visPassed.clear();
 }
 
 }  // namespace cavern::raster

@@ -23,10 +23,13 @@ struct TileBuffers {
   // Visibility buffer of the deferred path (one sample, opaque draws): per pixel the index of
   // the nearest triangle so far in visTriangles, or NO_VISIBLE (background, or colour final).
   std::vector<uint32_t> vis;  // TILE_PIXELS
-  std::vector<const TriangleRecord*> visTriangles;
-  std::vector<const DrawState*> visStates;
-  std::vector<uint32_t> visPassed;  // per entry: pixels that passed its depth test
-  std::vector<uint32_t> visStart, visFill;  // resolveVisibility's counting sort
+  struct Deferred {
+    const TriangleRecord* triangle;
+    const DrawState* draw;
+    uint32_t passed;  // pixels that passed its depth test (a bound on its visible ones)
+  };
+  std::vector<Deferred> visTriangles;
+  std::vector<uint32_t> visStart, visFill;  // resolveVisibility: each list's start and end
   std::vector<uint32_t> visPixels;
 
   TileBuffers();

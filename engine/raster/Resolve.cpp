@@ -25,8 +25,6 @@ void clearTileBuffers(const ViewConstants& view, uint32_t clearColour, const Pix
   // The visibility buffer is left empty by resolveVisibility; only a tile abandoned halfway
   // (never, short of a bug) would need more than the bookkeeping reset.
   b.visTriangles.clear();
-  b.visStates.clear();
-  b.visPassed.clear();
   std::fill(std::begin(b.blockMin), std::end(b.blockMin), 0.0f);
 }
 
