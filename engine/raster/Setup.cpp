@@ -11,15 +11,18 @@ namespace {
 constexpr int64_t ONE = SUBPIXEL_ONE;
 constexpr int64_t HALF = SUBPIXEL_ONE / 2;
 
-// floor(a / ONE) and ceil(a / ONE) for any sign of a (ONE is a power of two; >> of a negative
-// value is arithmetic in C++20).
-int64_t floorDivOne(int64_t a) noexcept { return a >> SUBPIXEL_BITS; }
-int64_t ceilDivOne(int64_t a) noexcept { return -((-a) >> SUBPIXEL_BITS); }
-
 typedef double vd4 __attribute__((vector_size(32)));
+typedef int32_t vi4 __attribute__((vector_size(16)));
 vd4 splatd(double a) noexcept { return vd4{a, a, a, a}; }
+vi4 vmin(vi4 a, vi4 b) noexcept { return a < b ? a : b; }
+vi4 vmax(vi4 a, vi4 b) noexcept { return a > b ? a : b; }
 
-int clampInt(int64_t v, int lo, int hi) noexcept { return int(v < lo ? lo : (v > hi ? hi : v)); }
+// (sx, sy, -sx, -sy) of a vertex: the lanes whose minimum over a triangle is its bounding box.
+template <class V>
+vi4 corners(const V& v) noexcept {
+  const int32_t x = int32_t(v.sx), y = int32_t(v.sy);
+  return vi4{x, y, -x, -y};
+}
 
 }  // namespace
 
@@ -54,24 +57,26 @@ SetupResult setupWithArea(const V& a, const V& b, const V& c, int64_t area, int 
   // Rasterize with a positive area: swap vertices 1 and 2 of a negative one.
   const V* v[3] = {&a, sign > 0 ? &b : &c, sign > 0 ? &c : &b};
 
-  // Pixels with a sample (centre + offset within sampleReach) in the snapped bounding box.
-  int64_t minX = v[0]->sx, maxX = v[0]->sx, minY = v[0]->sy, maxY = v[0]->sy;
-  for (int i = 1; i < 3; ++i) {
-    const int64_t x = v[i]->sx, y = v[i]->sy;
-    minX = x < minX ? x : minX;
-    maxX = x > maxX ? x : maxX;
-    minY = y < minY ? y : minY;
-    maxY = y > maxY ? y : maxY;
-  }
-  const int64_t reach = view.sampleReach;
-  t.bounds.x0 = clampInt(ceilDivOne(minX - HALF - reach), 0, view.width);
-  t.bounds.x1 = clampInt(floorDivOne(maxX - HALF + reach) + 1, 0, view.width);
-  t.bounds.y0 = clampInt(ceilDivOne(minY - HALF - reach), 0, view.height);
-  t.bounds.y1 = clampInt(floorDivOne(maxY - HALF + reach) + 1, 0, view.height);
+  // Pixels with a sample (centre + offset within sampleReach) in the snapped bounding box, its
+  // four sides in the lanes of one vector: m = (minX, minY, -maxX, -maxY), then
+  //   x0 = ceil((minX - HALF - reach) / ONE)      = -((HALF + reach - minX) >> SUBPIXEL_BITS)
+  //   x1 = floor((maxX - HALF + reach) / ONE) + 1 = ((reach - HALF - (-maxX)) >> SUBPIXEL_BITS) + 1
+  // (>> of a negative value is arithmetic), clamped to the viewport. 32 bits hold every term:
+  // snapped coordinates are within SNAP_LIMIT_PX * ONE = 2^25.
+  const vi4 p0 = corners(*v[0]), p1 = corners(*v[1]), p2 = corners(*v[2]);
+  const vi4 m = vmin(vmin(p0, p1), p2);
+  const int32_t reach = view.sampleReach, half = int32_t(HALF);
+  const vi4 s = (vi4{half + reach, half + reach, reach - half, reach - half} - m) >> SUBPIXEL_BITS;
+  const vi4 box = vmin(vmax(s * vi4{-1, -1, 1, 1} + vi4{0, 0, 1, 1}, vi4{0, 0, 0, 0}),
+                       vi4{view.width, view.height, view.width, view.height});
+  t.bounds.x0 = box[0];
+  t.bounds.y0 = box[1];
+  t.bounds.x1 = box[2];
+  t.bounds.y1 = box[3];
   if (t.bounds.empty()) return SetupResult::NoSamples;
   t.originX = t.bounds.x0;
   t.originY = t.bounds.y0;
-  t.small = (maxX - minX) <= SMALL_TRIANGLE_PX * ONE && (maxY - minY) <= SMALL_TRIANGLE_PX * ONE;
+  t.small = -m[2] - m[0] <= SMALL_TRIANGLE_PX * SUBPIXEL_ONE && -m[3] - m[1] <= SMALL_TRIANGLE_PX * SUBPIXEL_ONE;
 
   const int64_t originSx = ONE * t.originX + HALF, originSy = ONE * t.originY + HALF;
   for (int k = 0; k < 3; ++k) {
