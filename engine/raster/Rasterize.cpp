@@ -586,13 +586,20 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
     reachTerm[k] = (absI(t.edgeSubA[k]) + absI(t.edgeSubB[k])) * int64_t(view.sampleReach);
   const int blockX0 = r.x0 - r.x0 % BLOCK_SIZE;
   const int blockY0 = r.y0 - r.y0 % BLOCK_SIZE;
-  int64_t eRow[3], hiOff[3], loOff[3];
+  // The three edges in the lanes of one 64-bit vector (lane 3 idle: 0, never rejects, always
+  // accepts).
+  using simd::vl4;
+  vl4 eRow = {0, 0, 0, 0}, hiOff = {0, 0, 0, 0}, loOff = {0, 0, 0, 0}, blockStepX = {0, 0, 0, 0},
+      blockStepY = {0, 0, 0, 0};
   for (int k = 0; k < 3; ++k) {
     eRow[k] = edgeAt(blockX0, blockY0, k);
     const int64_t ax = t.edgeA[k] * (BLOCK_SIZE - 1), by = t.edgeB[k] * (BLOCK_SIZE - 1);
     hiOff[k] = (ax > 0 ? ax : 0) + (by > 0 ? by : 0) + reachTerm[k];
     loOff[k] = (ax < 0 ? ax : 0) + (by < 0 ? by : 0) - reachTerm[k];
+    blockStepX[k] = BLOCK_SIZE * t.edgeA[k];
+    blockStepY[k] = BLOCK_SIZE * t.edgeB[k];
   }
+  const vl4 zero = {0, 0, 0, 0};
   const float zFar = t.depthMax, zNear = t.depthMin;
   // Blocks are aligned to the tile (tile origins are multiples of BLOCK_SIZE): local indices.
   static_assert(TILE_SIZE % BLOCK_SIZE == 0 && (BLOCK_SIZE & (BLOCK_SIZE - 1)) == 0, "block index by shifts");
@@ -602,25 +609,19 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
     const int y1 = by + BLOCK_SIZE < r.y1 ? by + BLOCK_SIZE : r.y1;
     const bool fullRows = y0 == by && y1 == by + BLOCK_SIZE;
     const int blockRow = ((by - tile.rect.y0) >> BLOCK_SHIFT) * (TILE_SIZE / BLOCK_SIZE);
-    int64_t eBlock[3] = {eRow[0], eRow[1], eRow[2]};
-    for (int k = 0; k < 3; ++k) eRow[k] += BLOCK_SIZE * t.edgeB[k];
+    vl4 eBlock = eRow;
+    eRow += blockStepY;
     for (int bx = blockX0; bx < r.x1; bx += BLOCK_SIZE) {
-      bool reject = false, accept = true;
-      for (int k = 0; k < 3; ++k) {
-        reject |= eBlock[k] + hiOff[k] < 0;
-        accept &= eBlock[k] + loOff[k] >= 0;
-      }
-      int64_t e[3];  // at the centre of pixel (bx, y0); the block's lanes are bx .. bx+7
-      for (int k = 0; k < 3; ++k) {
-        e[k] = eBlock[k];
-        eBlock[k] += BLOCK_SIZE * t.edgeA[k];
-      }
-      if (reject) continue;
+      const vl4 here = eBlock;  // at the centre of pixel (bx, by)
+      eBlock += blockStepX;
+      if (simd::any((vl4)(here + hiOff < zero))) continue;  // outside an edge everywhere
+      const bool accept = !simd::any((vl4)(here + loOff < zero));
       const int block = blockRow + ((bx - tile.rect.x0) >> BLOCK_SHIFT);
       if (zFar <= buf.blockMin[block]) {
         ++tile.blocksOccluded;
         continue;
       }
+      int64_t e[3] = {here[0], here[1], here[2]};  // at (bx, y0) once moved down; lanes bx .. bx+7
       bool fits = t.small;
       if (!accept) {
         if (!fits) {

@@ -23,6 +23,19 @@ inline vi8 splati(int32_t a) noexcept { return vi8{a, a, a, a, a, a, a, a}; }
 inline vf8 laneIndex() noexcept { return vf8{0, 1, 2, 3, 4, 5, 6, 7}; }
 inline vi8 laneIndexi() noexcept { return vi8{0, 1, 2, 3, 4, 5, 6, 7}; }
 
+// Four 64-bit lanes (the edge values of a triangle's three edges, plus one idle lane).
+typedef int64_t vl4 __attribute__((vector_size(32)));
+
+// Whether any lane of a 64-bit mask (all-ones or zero per lane) is set.
+inline bool any(vl4 mask) noexcept {
+#if defined(__AVX__)
+  return !__builtin_ia32_ptestz256((__attribute__((vector_size(32))) long long)mask,
+                                   (__attribute__((vector_size(32))) long long)mask);
+#else
+  return (mask[0] | mask[1] | mask[2] | mask[3]) != 0;
+#endif
+}
+
 inline vf8 load(const float* p) noexcept {
   vf8 v;
   std::memcpy(&v, p, sizeof v);
