@@ -242,12 +242,11 @@ void flush(const TriangleInTile& c, FragmentQueue& queue, TileContext& tile, flo
   }
 }
 
-// The per-(triangle, tile) constants of the row loop and of shading.
+// The per-(triangle, tile) constants of shading and, when rowLoop, of rasterizeSamples's row
+// loop (coverage and depth; resolveVisibility shades pixels whose depth is already final).
 template <int S>
-// shading false: only what coverage and the depth test need (the deferred raster pass; the
-// shading constants are prepared again when the tile's visible pixels are shaded).
 void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const TileContext& tile, TriangleInTile& c,
-                           const LightVectors8* lights, bool shading = true) noexcept {
+                           const LightVectors8* lights, bool rowLoop = true) noexcept {
   const ViewConstants& view = *tile.view;
   c.lights = lights;
   c.t = &t;
@@ -261,16 +260,17 @@ void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const Ti
   // Unlit materials need no special case: lightSurface8 and lightTriangle return the base colour.
   c.phong = d.shading == ShadingModel::Phong;
   c.flatColour = d.shading == ShadingModel::Flat;
-  for (int k = 0; k < 3; ++k)
-    for (int s = 0; s < S; ++s)
-      c.sampleOffset[k][s] = t.edgeSubA[k] * view.sampleSubX[s] + t.edgeSubB[k] * view.sampleSubY[s];
-  c.depthDx = float(t.depth[1]);
-  for (int s = 0; s < S; ++s)
-    c.depthOffset[s] = float(t.depth[1] * view.sampleX[s] + t.depth[2] * view.sampleY[s]);
   const double tx = double(tile.rect.x0 - t.originX), ty = double(tile.rect.y0 - t.originY);
-  c.zTile = float(t.depth[0] + t.depth[1] * tx + t.depth[2] * ty);
-  c.zTileDy = float(t.depth[2]);
-  if (!shading) return;
+  if (rowLoop) {
+    for (int k = 0; k < 3; ++k)
+      for (int s = 0; s < S; ++s)
+        c.sampleOffset[k][s] = t.edgeSubA[k] * view.sampleSubX[s] + t.edgeSubB[k] * view.sampleSubY[s];
+    c.depthDx = float(t.depth[1]);
+    for (int s = 0; s < S; ++s)
+      c.depthOffset[s] = float(t.depth[1] * view.sampleX[s] + t.depth[2] * view.sampleY[s]);
+    c.zTile = float(t.depth[0] + t.depth[1] * tx + t.depth[2] * ty);
+    c.zTileDy = float(t.depth[2]);
+  }
   for (int k = 0; k < 3; ++k) {
     c.qDx[k] = float(t.q[k][1]);
     c.qTile[k] = float(t.q[k][0] + t.q[k][1] * tx + t.q[k][2] * ty);
@@ -786,7 +786,7 @@ void resolveVisibility(TileContext& tile) noexcept {
       lightsOf = &d;
     }
     TriangleInTile c;
-    prepareTriangleInTile<1>(t, d, tile, c, &lights);
+    prepareTriangleInTile<1>(t, d, tile, c, &lights, false);
     for (uint32_t i = first; i < last; i += simd::LANES)
       shadeVisible(c, pixels + i, last - i < uint32_t(simd::LANES) ? int(last - i) : simd::LANES, tile);
   }
