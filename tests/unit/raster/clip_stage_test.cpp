@@ -5,19 +5,10 @@
 #include <cstring>
 
 #include "../../../engine/raster/Clip.h"
-#include "RasterTestUtil.h"
+#include "StageTestUtil.h"
 
 namespace rastertest {
 namespace {
-
-ViewConstants viewConstants(int width, int height) {
-  ViewConstants c;
-  c.width = width;
-  c.height = height;
-  c.guardX = 2.0 * GUARD_BAND_PX / width;
-  c.guardY = 2.0 * GUARD_BAND_PX / height;
-  return c;
-}
 
 // A clip-space vertex from float coordinates (as the transform stage produces), z = n, with
 // attributes (a0, a1, a2, 0, ...).

@@ -9,24 +9,10 @@
 #include <random>
 
 #include "../../../engine/raster/Setup.h"
-#include "RasterTestUtil.h"
+#include "StageTestUtil.h"
 
 namespace rastertest {
 namespace {
-
-ViewConstants viewConstants(int width, int height) {
-  ViewConstants c;
-  c.width = width;
-  c.height = height;
-  c.guardX = 2.0 * GUARD_BAND_PX / width;
-  c.guardY = 2.0 * GUARD_BAND_PX / height;
-  return c;
-}
-
-template <class T>
-bool sameBits(const T& a, const T& b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
 
 int64_t floorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 

@@ -11,26 +11,11 @@
 #include <vector>
 
 #include "../../../engine/raster/Transform.h"
-#include "RasterTestUtil.h"
+#include "StageTestUtil.h"
 #include "cavern/raster/VertexTransform.h"
 
 namespace rastertest {
 namespace {
-
-ViewConstants viewConstants(const Mat4f& clipFromEye, int width, int height) {
-  ViewConstants c;
-  c.clipFromEye = clipFromEye;
-  c.width = width;
-  c.height = height;
-  c.guardX = 2.0 * GUARD_BAND_PX / width;
-  c.guardY = 2.0 * GUARD_BAND_PX / height;
-  return c;
-}
-
-template <class T>
-bool sameBits(const T& a, const T& b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
 
 // The scalar definition of one transformed vertex (the stage's pre-vector code).
 struct Reference {
@@ -107,7 +92,7 @@ Mat4f modelTransform(std::mt19937& rng) {
 TEST(TransformStage, VectorLanesMatchTheScalarDefinitionBitForBit) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-  const ViewConstants view = viewConstants(skewedClipFromEye(), 1024, 768);
+  const ViewConstants view = viewConstants(1024, 768, skewedClipFromEye());
   const uint32_t n = 1000;
   std::vector<float> positions(3 * n), normals(3 * n), uvs(2 * n);
   for (uint32_t i = 0; i < n; ++i) {
@@ -139,7 +124,7 @@ TEST(TransformStage, VectorLanesMatchTheScalarDefinitionBitForBit) {
 }
 
 TEST(TransformStage, NonFiniteVerticesAreReportedInEveryLane) {
-  const ViewConstants view = viewConstants(skewedClipFromEye(), 640, 480);
+  const ViewConstants view = viewConstants(640, 480, skewedClipFromEye());
   const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
   for (uint32_t bad = 0; bad < 6; ++bad)
     for (float value : {inf, -inf, nan, 3e38f}) {
@@ -169,7 +154,7 @@ TEST(TransformStage, VerticesExactlyOnThePlanesGetTheScalarOutcodes) {
   // Identity-like clip: eye (xc, yc, -w) has clip (xc, yc, n, w); vertices on and next to the
   // near and viewport planes (where a float comparison could disagree with the double one).
   const float n = 0.25f;
-  const ViewConstants view = viewConstants(identityLikeClipFromEye(n), 800, 600);
+  const ViewConstants view = viewConstants(800, 600, identityLikeClipFromEye(n));
   std::vector<float> positions;
   for (float w : {n, std::nextafter(n, 0.0f), std::nextafter(n, 1.0f), 1.0f, 3.5f})
     for (float fx : {-1.0f, 1.0f, 0.5f})
