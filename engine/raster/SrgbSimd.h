@@ -35,7 +35,8 @@ inline simd::vi8 encode8(simd::vf8 x) noexcept {
   vi8 bitsX;
   std::memcpy(&bitsX, &x, sizeof bitsX);
   const vi8 inRange = (x >= splat(std::bit_cast<float>(LOWEST_BITS))) & (x < splat(1.0f));
-  const vi8 raw = (bitsX - int32_t(LOWEST_BITS)) >> IN_BUCKET_BITS;
+  // Unsigned: lanes out of range (negative floats among them) would overflow; they are replaced.
+  const vi8 raw = (vi8)(((simd::vu8)bitsX - LOWEST_BITS) >> IN_BUCKET_BITS);
   const vi8 index = inRange ? raw : splati(0);
   vi8 entry;
 #if defined(__AVX2__)
