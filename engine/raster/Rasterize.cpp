@@ -497,13 +497,19 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
   }
   uint64_t fragments = 0;
   // Depth test of the covered lanes of one row at tile-local index li; returns the passing lanes.
-  auto depthRow = [&](size_t li, vi8 cov, float zRow) -> uint32_t {
+  // whole: every lane covered (a trivially accepted full block), where all eight usually pass
+  // (overdraw of large triangles): then plain stores.
+  auto depthRow = [&](size_t li, vi8 cov, float zRow, bool whole = false) -> uint32_t {
     const vf8 z = simd::vmin(simd::vmax(splat(zRow) + zLane + depthOffset, zMin), zMax);
     float* at = depth + li;
     const vf8 stored = simd::load(at);
     const vi8 pass = cov & (z > stored);
     const uint32_t b = simd::bits(pass);
-    if (b) {
+    if (whole && b == 0xFFu) {
+      simd::store(at, z);
+      simd::storeu(vis + li, visValue);
+      fragments += simd::LANES;
+    } else if (b) {
       simd::store(at, simd::select(pass, z, stored));
       uint32_t* v = vis + li;
       simd::storeu(v, simd::selectu(pass, visValue, simd::loadu(v)));
@@ -639,8 +645,9 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
       const double zX = t.depth[0] + t.depth[1] * double(bx - t.originX);
       size_t li = size_t(y0 - tile.rect.y0) * TILE_SIZE + size_t(bx - tile.rect.x0);
       if (accept) {
+        const bool whole = x0 == bx && x1 == bx + BLOCK_SIZE;
         for (int y = y0; y < y1; ++y, li += TILE_SIZE)
-          allPassed &= depthRow(li, valid, float(zX + t.depth[2] * double(y - t.originY))) == 0xFFu;
+          allPassed &= depthRow(li, valid, float(zX + t.depth[2] * double(y - t.originY)), whole) == 0xFFu;
       } else if (fits) {
         vi8 ev[3];
         for (int k = 0; k < 3; ++k) ev[k] = splati(int32_t(e[k] + sampleOffset[k])) + laneA[k];
