@@ -7,27 +7,18 @@
 
 #include "cavern/trackers/net/DTrackDecoder.h"
 
+#include "CheckingSink.h"
+
 namespace {
 
-// Aborts on a measurement no pose source could use; counts rejections.
-struct CheckingSink final : cavern::MeasurementSink {
-  int pushed = 0, rejected = 0;
-  void push(const cavern::TrackerMeasurement& m) override {
-    const auto& p = m.trackerFromSensor;
-    if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) || !std::isfinite(p.position.z)) std::abort();
-    const auto& q = p.orientation;
-    if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) std::abort();
-    if (std::fabs(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z - 1.0) > 1e-9) std::abort();
+// Aborts on a measurement no pose source could use (the common checks, and this decoder's own).
+struct CheckingSink final : fuzzcheck::CheckingSink {
+  void check(const cavern::TrackerMeasurement& m) override {
     if (!m.hasPosition && !m.hasOrientation) std::abort();
     if (std::isfinite(m.latency) && !(m.hostTime <= m.arrivalTime)) std::abort();
     for (int i = 0; i < m.axisCount; ++i)
       if (!(m.axes[i] >= -1.0f && m.axes[i] <= 1.0f)) std::abort();
     if (m.axisCount < 0 || m.axisCount > 6) std::abort();
-    ++pushed;
-  }
-  void reject(const char* why) override {
-    if (!why || !*why) std::abort();
-    ++rejected;
   }
 };
 

@@ -6,21 +6,14 @@
 
 #include "cavern/trackers/net/VrpnProtocol.h"
 
+#include "CheckingSink.h"
+
 namespace {
 
-struct CheckingSink final : cavern::MeasurementSink {
-  int pushed = 0, rejected = 0;
-  void push(const cavern::TrackerMeasurement& m) override {
-    const auto& p = m.trackerFromSensor;
-    if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) || !std::isfinite(p.position.z)) std::abort();
-    const auto& q = p.orientation;
-    if (!(std::fabs(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z - 1.0) <= 1e-9)) std::abort();
+// The common checks, and this decoder's own.
+struct CheckingSink final : fuzzcheck::CheckingSink {
+  void check(const cavern::TrackerMeasurement& m) override {
     if (!std::isfinite(m.deviceTime)) std::abort();
-    ++pushed;
-  }
-  void reject(const char* why) override {
-    if (!why || !*why) std::abort();
-    ++rejected;
   }
 };
 
