@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ConfigText.h"
+#include "SectionReader.h"
 #include "cavern/base/Error.h"
 #include "cavern/base/Json.h"
 #include "cavern/display/DisplayConfig.h"
@@ -39,9 +40,9 @@ struct SectionDefaults {
   Eye firstEye = Eye::Left;
 };
 
-class OutputsReader {
+class OutputsReader : config::SectionReader {
 public:
-  explicit OutputsReader(const ConfigSectionContext& where) : mWhere(where) {}
+  explicit OutputsReader(const ConfigSectionContext& where) : SectionReader(where) {}
 
   OutputsConfig read(const JsonValue& section) {
     expectObject(section, mWhere.path, "the outputs section: {\"windows\": [...]}");
@@ -76,24 +77,6 @@ public:
   }
 
 private:
-  const ConfigSectionContext& mWhere;
-
-  std::string at(std::string_view key) const { return jsonPointer(mWhere.path, key); }
-
-  [[noreturn]] void fail(int line, const std::string& path, const std::string& problem) const {
-    throw InputError(mWhere.file, line, path, problem);
-  }
-
-  static std::string typeOf(const JsonValue& v) { return std::string(jsonTypeName(v.type)); }
-
-  void expectObject(const JsonValue& v, const std::string& path, const std::string& what) const {
-    if (!v.isObject()) fail(v.line, path, "expected an object {...} (" + what + "), found " + typeOf(v));
-  }
-
-  void checkFields(const JsonValue& obj, const std::string& path, const std::vector<std::string_view>& allowed,
-                   const std::string& what) const {
-    config::checkFields(obj, mWhere.file, path, allowed, what);
-  }
 
   bool boolValue(const JsonValue& v, const std::string& path) const {
     if (!v.isBool()) fail(v.line, path, "expected true or false, found " + typeOf(v));

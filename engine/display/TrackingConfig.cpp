@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "ConfigText.h"
+#include "SectionReader.h"
 #include "cavern/base/Error.h"
 #include "cavern/base/Json.h"
 
@@ -59,9 +60,9 @@ std::optional<Axes> parseAxes(std::string_view spec) {
   return a;
 }
 
-class TrackingReader {
+class TrackingReader : config::SectionReader {
 public:
-  explicit TrackingReader(const ConfigSectionContext& where) : mWhere(where) {
+  explicit TrackingReader(const ConfigSectionContext& where) : SectionReader(where) {
     const auto unit = config::findLengthUnit(where.units);
     mUnit = unit ? *unit : *config::findLengthUnit("m");
   }
@@ -95,25 +96,7 @@ public:
 
 private:
   enum class Range { Any, Positive, NonNegative };
-  const ConfigSectionContext& mWhere;
   config::LengthUnit mUnit;
-
-  std::string at(std::string_view key) const { return jsonPointer(mWhere.path, key); }
-
-  [[noreturn]] void fail(int line, const std::string& path, const std::string& problem) const {
-    throw InputError(mWhere.file, line, path, problem);
-  }
-
-  static std::string typeOf(const JsonValue& v) { return std::string(jsonTypeName(v.type)); }
-
-  void expectObject(const JsonValue& v, const std::string& path, const std::string& what) const {
-    if (!v.isObject()) fail(v.line, path, "expected an object {...} (" + what + "), found " + typeOf(v));
-  }
-
-  void checkFields(const JsonValue& obj, const std::string& path, const std::vector<std::string_view>& allowed,
-                   const std::string& what) const {
-    config::checkFields(obj, mWhere.file, path, allowed, what);
-  }
 
   double number(const JsonValue& v, const std::string& path, Range r, const std::string& what) const {
     if (!v.isNumber()) fail(v.line, path, "expected a number (" + what + "), found " + typeOf(v));
