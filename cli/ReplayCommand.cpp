@@ -126,14 +126,10 @@ int replayCommand(const std::vector<std::string>& argv) {
   const bool writer = !cluster || cluster->root();  // rank 0 writes the run's files
   // In a cluster this process renders its own walls (or sort-first tiles) and writes the images of
   // the walls it shows.
-  TiledDisplay tiling;
-  if (!cluster) tiling = splitWalls(display, splitFromArgs(args, display));
-  const DisplayConfig& ownDisplay = cluster ? cluster->ownWalls : tiling.split ? tiling.tiled : display;
-  const DisplayConfig& shownDisplay = cluster ? cluster->ownShown : display;
-  std::unique_ptr<TileCompositor> compositor;
-  if (cluster && cluster->tiling.split) compositor = std::make_unique<TileCompositor>(display, *cluster);
-  else if (tiling.split) compositor = std::make_unique<TileCompositor>(display, tiling);
-  Frame composed;
+  WallPlan plan(display, cluster.get(), cluster ? std::vector<WallSplitSpec>{} : splitFromArgs(args, display));
+  const DisplayConfig& ownDisplay = plan.rendered();
+  const DisplayConfig& shownDisplay = plan.shown();
+  const Frame* shownFrame = nullptr;  // this frame's walls, as the scheduler's present put them together
   HeadTrack track = loadTrack(args.value("track"), display);
   for (const std::string& w : track.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   if (track.up != display.up) track = track.withUp(display.up);
@@ -201,7 +197,7 @@ int replayCommand(const std::vector<std::string>& argv) {
   // 0's frame time (and with --degrade its quality decisions, which every rank follows) includes
   // waiting for the slowest rank.
   FrameScheduler::PresentFn beforePresent = [&](const Frame& rendered, uint64_t n) {
-    if (compositor) compositor->compose(n, rendered, composed);
+    shownFrame = &plan.compose(n, rendered);
     if (cluster) barrierMs = cluster->swapBarrier(static_cast<int64_t>(n));
   };
   if (cluster) {
@@ -268,7 +264,7 @@ int replayCommand(const std::vector<std::string>& argv) {
       appliedNavigation = navigation;
     }
     const FrameRecord& rec = scheduler.runFrame();
-    const Frame& frame = compositor ? composed : scheduler.presentedFrame();
+    const Frame& frame = *shownFrame;
     const double t = rec.displayTime;
     const auto presentStart = std::chrono::steady_clock::now();
     if (!noImages && (allImages || k % every == 0)) {

@@ -170,14 +170,10 @@ int runApplication(Application& app, AppOptions o) {
   std::unique_ptr<AppCluster> cluster;
   if (o.cluster) cluster = std::make_unique<AppCluster>(*o.cluster);
   const bool root = !cluster || o.cluster->root();
-  // What this process renders (`own`: its walls, or its sort-first tiles) and shows (`shown`).
-  TiledDisplay tiling;
-  if (!cluster && !o.split.empty()) tiling = splitWalls(display, o.split);
-  const DisplayConfig& own = cluster ? o.cluster->ownWalls : tiling.split ? tiling.tiled : display;
-  const DisplayConfig& shownDisplay = cluster ? o.cluster->ownShown : display;
-  std::unique_ptr<TileCompositor> compositor;
-  if (cluster && o.cluster->tiling.split) compositor = std::make_unique<TileCompositor>(display, *o.cluster);
-  else if (tiling.split) compositor = std::make_unique<TileCompositor>(display, tiling);
+  // What this process renders (`own`: its walls, or its sort-first tiles) and shows.
+  WallPlan plan(display, o.cluster.get(), o.split);
+  const DisplayConfig& own = plan.rendered();
+  const DisplayConfig& shownDisplay = plan.shown();
   if (!root) {
     o.head.reset();  // rank 0's pose arrives with every frame
     o.wand.reset();
@@ -304,7 +300,7 @@ int runApplication(Application& app, AppOptions o) {
       lenses[w] = LensWarp::forWall(shownDisplay.walls[w]);
       anyLens = true;
     }
-  Frame warped, composed;
+  Frame warped;
   raster::Target panel;
   bool alignMode = false;
   StereoPacking packing = StereoPacking::Mono;  // P cycles from here
@@ -321,8 +317,7 @@ int runApplication(Application& app, AppOptions o) {
   FrameScheduler scheduler(
       renderer, headAt,
       [&, shown](const Frame& rendered, uint64_t n) {
-        if (compositor) compositor->compose(n, rendered, composed);  // sort-first tiles into their walls
-        const Frame& f = compositor ? composed : rendered;
+        const Frame& f = plan.compose(n, rendered);  // sort-first tiles into their walls
         if (cluster) cluster->swapBarrier(n);  // every wall shows frame n together
         if (manifests) writeManifests(f, n);
         if (!anyLens && !alignMode) {

@@ -109,4 +109,18 @@ void TileCompositor::compose(uint64_t frame, const Frame& tiles, Frame& walls) {
   }
 }
 
+WallPlan::WallPlan(const DisplayConfig& display, ClusterNode* node, const std::vector<WallSplitSpec>& split) {
+  if (!node && !split.empty()) mTiling = splitWalls(display, split);
+  mRendered = node ? &node->ownWalls : mTiling.split ? &mTiling.tiled : &display;
+  mShown = node ? &node->ownShown : &display;
+  if (node && node->tiling.split) mCompositor = std::make_unique<TileCompositor>(display, *node);
+  else if (mTiling.split) mCompositor = std::make_unique<TileCompositor>(display, mTiling);
+}
+
+const Frame& WallPlan::compose(uint64_t frame, const Frame& rendered) {
+  if (!mCompositor) return rendered;
+  mCompositor->compose(frame, rendered, mComposed);
+  return mComposed;
+}
+
 }  // namespace cavern

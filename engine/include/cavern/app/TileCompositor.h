@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "cavern/cluster/ClusterNode.h"
@@ -32,6 +33,31 @@ private:
   std::vector<int> mShown;        // per wall shown: its index in *mDisplay
   std::vector<int> mShownIndex;   // per wall of *mDisplay: its index in mShown, or -1
   std::vector<std::vector<uint32_t>> mInbox;  // receive buffers, reused
+};
+
+// What one process renders and what it shows, for cavern run, cavern replay and applications: its
+// walls (or sort-first tiles) for the renderer, the walls it shows for presenters and file names,
+// and the step between the two.
+class WallPlan {
+public:
+  // `node`: this rank's part of a cluster (its split and walls); null: one process, with the walls
+  // named in `split` rendered as tiles (empty: nothing split).
+  WallPlan(const DisplayConfig& display, ClusterNode* node, const std::vector<WallSplitSpec>& split);
+  WallPlan(const WallPlan&) = delete;
+  WallPlan& operator=(const WallPlan&) = delete;
+
+  const DisplayConfig& rendered() const noexcept { return *mRendered; }
+  const DisplayConfig& shown() const noexcept { return *mShown; }
+  // What to show of rendered frame `frame`: its walls put together from their tiles (on a
+  // cluster, every rank must call it every frame), or `rendered` itself when nothing is split.
+  const Frame& compose(uint64_t frame, const Frame& rendered);
+
+private:
+  TiledDisplay mTiling;  // one process's split (a cluster's is the node's)
+  const DisplayConfig* mRendered;
+  const DisplayConfig* mShown;
+  std::unique_ptr<TileCompositor> mCompositor;  // null: nothing split
+  Frame mComposed;
 };
 
 }  // namespace cavern
