@@ -4,6 +4,9 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 #include "ShadeSimd.h"
 #include "Simd.h"
@@ -28,6 +31,29 @@ namespace {
 
 int64_t absI(int64_t a) noexcept { return a < 0 ? -a : a; }
 
+// A triangle's shading constants in a tile, as floats at fixed places: the layout of a shading
+// record (one per triangle, lanes gathered from eight of them by a transpose) and of the
+// eight-lane splats of TriangleInTile. Blocks of eight fields are loaded together.
+enum ShadeField : int {
+  F_Q_TILE = 0,    // 3: q_k at the tile origin pixel centre (from double)
+  F_Q_DX = 3,      // 3: d q_k / dx
+  F_Q_DY = 6,      // 3: d q_k / dy
+  F_FLIP = 9,      // -1 for a back face (its normals are flipped to the rendered side), else 1
+  F_ID = 10,       // the primitive id (its bits; records only: shadeMixed writes it per lane)
+  F_GEOMETRY = 11, // vertex k's eye position and normal (VARYING_EYE_POSITION .. +5) at 11 + 6k
+  F_UV = 29,       // vertex k's uv at 29 + 2k
+  F_COLOUR = 35,   // vertex k's colour (Gouraud; Flat: k = 0) at 35 + 4k
+  F_TEXTURE = 47,  // N = sum q_k u_k is linear: dN_u/dx, dN_u/dy, dN_v/dx, dN_v/dy, dD/dx, dD/dy
+  SHADE_FIELDS = 56  // seven blocks of eight
+};
+static_assert(SHADE_FIELDS == SHADE_RECORD_FLOATS && SHADE_FIELDS % simd::LANES == 0, "record layout");
+static_assert(VARYING_EYE_POSITION == 0 && VARYING_EYE_NORMAL == 3 && VARYING_UV == 6, "field layout");
+constexpr int SHADE_BLOCKS = SHADE_FIELDS / simd::LANES;
+
+constexpr int varyingField(int k, int m) noexcept {
+  return m < VARYING_UV ? F_GEOMETRY + 6 * k + m : F_UV + 2 * k + (m - VARYING_UV);
+}
+
 // Per (triangle, tile): constants of the row loop.
 struct TriangleInTile {
   const TriangleRecord* t;
@@ -35,19 +61,14 @@ struct TriangleInTile {
   const ViewConstants* view;
   int samples;
   bool coverage, blend, mask, textured, phong, flatColour;
+  bool geometry, uv, colours;  // which shading fields shadeLanes reads
   int32_t sampleOffset[3][MAX_SAMPLES];  // edge change from the centre to sample s (fits: |.| < 2^31)
   float depthOffset[MAX_SAMPLES];        // depth change from the centre to sample s
-  float qDx[3], depthDx;
-  float qTile[3], qTileDy[3];  // q_k at the tile origin pixel centre (from double) and d/dy
-  float zTile, zTileDy;        // depth likewise
-  // Texture derivative constants: N = sum q_k u_k is linear, du/dx = (dN/dx - u dD/dx) / D.
-  float nuDx = 0, nuDy = 0, nvDx = 0, nvDy = 0, dDx = 0, dDy = 0;
-  // The shading constants splat to eight lanes (set by prepareTriangleInTile when shading):
-  // q planes, and per vertex the varyings (those the draw uses) and colours (Gouraud, Flat).
-  vf8 qTile8[3], qDx8[3], qDy8[3];
-  vf8 flip8;  // -1 for a back face (its normals are flipped to the rendered side), else 1
-  vf8 varying8[3][VARYING_COUNT];
-  vf8 colour8[3][4];
+  float depthDx;
+  float zTile, zTileDy;  // depth at the tile origin pixel centre (from double) and d/dy
+  // The shading fields (ShadeField) in eight lanes: one triangle's splat, or eight triangles'
+  // values gathered from their shading records (resolveVisibility's mixed batches).
+  vf8 f[SHADE_FIELDS];
   const LightVectors8* lights = nullptr;  // splatLights(d.shade)
 };
 
@@ -80,13 +101,22 @@ struct Shaded {
   vf8 position[3], normal[3], uv[2];
 };
 
+// Writes lane j's eye position, normal and uv to the target's surface buffer at tile pixel i.
+void writeSurface(const TileContext& tile, const Shaded& sh, int j, size_t i) noexcept {
+  const int x = tile.rect.x0 + int(i % TILE_SIZE), y = tile.rect.y0 + int(i / TILE_SIZE);
+  SurfaceSample& out = tile.surface[size_t(y) * size_t(tile.view->width) + size_t(x)];
+  out.eyePosition = Vec3f(sh.position[0][j], sh.position[1][j], sh.position[2][j]);
+  out.eyeNormal = Vec3f(sh.normal[0][j], sh.normal[1][j], sh.normal[2][j]);
+  out.uv = Vec2f(sh.uv[0][j], sh.uv[1][j]);
+}
+
 // fx, fy: tile-local pixel coordinates of the lanes (pixel centres relative to the tile's first).
 // Inlined into its callers: their Shaded stays in registers unless the surface is written.
 __attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, vf8 fx, vf8 fy, uint32_t active,
                                                      Shaded& out) noexcept {
   const DrawState& d = *c.d;
   vf8 q[3];
-  for (int k = 0; k < 3; ++k) q[k] = simd::vmax(c.qTile8[k] + fx * c.qDx8[k] + fy * c.qDy8[k], splat(0.0f));
+  for (int k = 0; k < 3; ++k) q[k] = simd::vmax(c.f[F_Q_TILE + k] + fx * c.f[F_Q_DX + k] + fy * c.f[F_Q_DY + k], splat(0.0f));
   vf8 sum = q[0] + q[1] + q[2];
   const vi8 degenerate = !(sum > splat(0.0f));
   if (simd::bits(degenerate)) {  // rare (pixels on a degenerate plane): equal weights there
@@ -95,7 +125,9 @@ __attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, v
   }
   const vf8 inv = splat(1.0f) / sum;
   const vf8 b[3] = {q[0] * inv, q[1] * inv, q[2] * inv};
-  auto varying = [&](int m) { return b[0] * c.varying8[0][m] + b[1] * c.varying8[1][m] + b[2] * c.varying8[2][m]; };
+  auto varying = [&](int m) {
+    return b[0] * c.f[varyingField(0, m)] + b[1] * c.f[varyingField(1, m)] + b[2] * c.f[varyingField(2, m)];
+  };
   const bool needGeometry = (c.phong && !d.shade.unlit) || c.view->writeSurface;
   if (needGeometry) {
     for (int i = 0; i < 3; ++i) out.position[i] = varying(VARYING_EYE_POSITION + i);
@@ -103,7 +135,7 @@ __attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, v
     for (int i = 0; i < 3; ++i) n[i] = varying(VARYING_EYE_NORMAL + i);
     const vf8 len = simd::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     const vi8 ok = (len > splat(0.0f)) & (len < splat(INFINITY));
-    const vf8 scale = c.flip8 / simd::select(ok, len, splat(1.0f));
+    const vf8 scale = c.f[F_FLIP] / simd::select(ok, len, splat(1.0f));
     for (int i = 0; i < 3; ++i) out.normal[i] = n[i] * scale;
     if ((simd::bits(ok) & active) != active) {
       // A zero or non-finite normal faces the eye instead.
@@ -124,10 +156,11 @@ __attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, v
   if (c.textured) {
     const TextureView& tex = *d.shade.texture;
     const vf8 invSum = inv;
-    const vf8 dudx = (splat(c.nuDx) - out.uv[0] * splat(c.dDx)) * invSum;
-    const vf8 dudy = (splat(c.nuDy) - out.uv[0] * splat(c.dDy)) * invSum;
-    const vf8 dvdx = (splat(c.nvDx) - out.uv[1] * splat(c.dDx)) * invSum;
-    const vf8 dvdy = (splat(c.nvDy) - out.uv[1] * splat(c.dDy)) * invSum;
+    const vf8* g = c.f + F_TEXTURE;
+    const vf8 dudx = (g[0] - out.uv[0] * g[4]) * invSum;
+    const vf8 dudy = (g[1] - out.uv[0] * g[5]) * invSum;
+    const vf8 dvdx = (g[2] - out.uv[1] * g[4]) * invSum;
+    const vf8 dvdy = (g[3] - out.uv[1] * g[5]) * invSum;
     for (uint32_t m = active; m; m &= m - 1) {
       const int j = std::countr_zero(m);
       const float lod = textureLod(tex, dudx[j], dvdx[j], dudy[j], dvdy[j]);
@@ -148,10 +181,10 @@ __attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, v
     const vf8 base[4] = {splat(f.r) * texel[0], splat(f.g) * texel[1], splat(f.b) * texel[2], splat(f.a) * texel[3]};
     lightSurface8(d.shade, *c.lights, base, out.position, out.normal, out.rgba);
   } else if (c.flatColour) {
-    for (int i = 0; i < 4; ++i) out.rgba[i] = c.colour8[0][i] * texel[i];
+    for (int i = 0; i < 4; ++i) out.rgba[i] = c.f[F_COLOUR + i] * texel[i];
   } else {
     for (int i = 0; i < 4; ++i)
-      out.rgba[i] = (b[0] * c.colour8[0][i] + b[1] * c.colour8[1][i] + b[2] * c.colour8[2][i]) * texel[i];
+      out.rgba[i] = (b[0] * c.f[F_COLOUR + i] + b[1] * c.f[F_COLOUR + 4 + i] + b[2] * c.f[F_COLOUR + 8 + i]) * texel[i];
   }
 }
 
@@ -231,25 +264,15 @@ void flush(const TriangleInTile& c, FragmentQueue& queue, TileContext& tile, flo
     }
     if (samples & 1u) {
       buf.id[i] = t.primitiveId;
-      if (tile.surface) {
-        const int x = tile.rect.x0 + int(i % TILE_SIZE), y = tile.rect.y0 + int(i / TILE_SIZE);
-        SurfaceSample& out = tile.surface[size_t(y) * size_t(c.view->width) + size_t(x)];
-        out.eyePosition = Vec3f(sh.position[0][j], sh.position[1][j], sh.position[2][j]);
-        out.eyeNormal = Vec3f(sh.normal[0][j], sh.normal[1][j], sh.normal[2][j]);
-        out.uv = Vec2f(sh.uv[0][j], sh.uv[1][j]);
-      }
+      if (tile.surface) writeSurface(tile, sh, j, i);
     }
   }
 }
 
-// The per-(triangle, tile) constants of shading and, when rowLoop, of rasterizeSamples's row
-// loop (coverage and depth; resolveVisibility shades pixels whose depth is already final).
-template <int S>
-void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const TileContext& tile, TriangleInTile& c,
-                           const LightVectors8* lights, bool rowLoop = true) noexcept {
-  const ViewConstants& view = *tile.view;
+// The draw-level part of TriangleInTile: what the draw's material and the view ask shadeLanes for.
+void prepareDrawInTile(const DrawState& d, const ViewConstants& view, TriangleInTile& c,
+                       const LightVectors8* lights) noexcept {
   c.lights = lights;
-  c.t = &t;
   c.d = &d;
   c.view = &view;
   c.samples = view.samples;
@@ -260,8 +283,72 @@ void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const Ti
   // Unlit materials need no special case: lightSurface8 and lightTriangle return the base colour.
   c.phong = d.shading == ShadingModel::Phong;
   c.flatColour = d.shading == ShadingModel::Flat;
+  c.geometry = (c.phong && !d.shade.unlit) || view.writeSurface;
+  c.uv = c.textured || view.writeSurface;
+  c.colours = !c.phong && !d.shade.unlit;
+}
+
+// Bit b set when shadeLanes reads a field of block b (fields [8b, 8b + 8)).
+uint32_t shadeBlocks(const TriangleInTile& c) noexcept {
+  uint32_t fields[2] = {0, 0};  // bit i of the 56 fields
+  auto use = [&](int first, int count) {
+    for (int i = first; i < first + count; ++i) fields[i / 32] |= 1u << (i % 32);
+  };
+  use(F_Q_TILE, 11);  // q planes, flip and id
+  if (c.geometry) use(F_GEOMETRY, 18);
+  if (c.uv) use(F_UV, 6);
+  if (c.colours) use(F_COLOUR, c.flatColour ? 4 : 12);
+  if (c.textured) use(F_TEXTURE, 6);
+  uint32_t blocks = 0;
+  for (int b = 0; b < SHADE_BLOCKS; ++b)
+    if ((fields[b / 4] >> (8 * (b % 4))) & 0xFFu) blocks |= 1u << b;
+  return blocks;
+}
+
+// A triangle's shading fields in the tile (those c's draw reads; the rest are left as they are).
+void shadeRecord(const TriangleRecord& t, const TileContext& tile, const TriangleInTile& c, float* f) noexcept {
   const double tx = double(tile.rect.x0 - t.originX), ty = double(tile.rect.y0 - t.originY);
+  for (int k = 0; k < 3; ++k) {
+    f[F_Q_DX + k] = float(t.q[k][1]);
+    f[F_Q_TILE + k] = float(t.q[k][0] + t.q[k][1] * tx + t.q[k][2] * ty);
+    f[F_Q_DY + k] = float(t.q[k][2]);
+  }
+  f[F_FLIP] = t.backFacing ? -1.0f : 1.0f;
+  f[F_ID] = std::bit_cast<float>(t.primitiveId);
+  for (int k = 0; k < 3; ++k) {
+    if (c.geometry)
+      for (int m = VARYING_EYE_POSITION; m < VARYING_EYE_NORMAL + 3; ++m) f[varyingField(k, m)] = t.varyings[k][m];
+    if (c.uv)
+      for (int m = VARYING_UV; m < VARYING_UV + 2; ++m) f[varyingField(k, m)] = t.varyings[k][m];
+    if (c.colours && (k == 0 || !c.flatColour))
+      for (int i = 0; i < 4; ++i) f[F_COLOUR + 4 * k + i] = t.colour[k][i];
+  }
+  if (c.textured) {
+    float* g = f + F_TEXTURE;
+    for (int i = 0; i < 6; ++i) g[i] = 0.0f;
+    for (int k = 0; k < 3; ++k) {
+      const float u = t.varyings[k][VARYING_UV], v = t.varyings[k][VARYING_UV + 1];
+      g[0] += float(t.q[k][1]) * u;
+      g[1] += float(t.q[k][2]) * u;
+      g[2] += float(t.q[k][1]) * v;
+      g[3] += float(t.q[k][2]) * v;
+      g[4] += float(t.q[k][1]);
+      g[5] += float(t.q[k][2]);
+    }
+  }
+}
+
+// The per-(triangle, tile) constants of shading and, when rowLoop, of rasterizeSamples's row
+// loop (coverage and depth; resolveVisibility shades pixels whose depth is already final).
+// record: where the shading fields go (resolveVisibility's record of the triangle), or null.
+template <int S>
+void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const TileContext& tile, TriangleInTile& c,
+                           const LightVectors8* lights, bool rowLoop = true, float* record = nullptr) noexcept {
+  const ViewConstants& view = *tile.view;
+  prepareDrawInTile(d, view, c, lights);
+  c.t = &t;
   if (rowLoop) {
+    const double tx = double(tile.rect.x0 - t.originX), ty = double(tile.rect.y0 - t.originY);
     for (int k = 0; k < 3; ++k)
       for (int s = 0; s < S; ++s)
         c.sampleOffset[k][s] = t.edgeSubA[k] * view.sampleSubX[s] + t.edgeSubB[k] * view.sampleSubY[s];
@@ -271,38 +358,18 @@ void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const Ti
     c.zTile = float(t.depth[0] + t.depth[1] * tx + t.depth[2] * ty);
     c.zTileDy = float(t.depth[2]);
   }
-  for (int k = 0; k < 3; ++k) {
-    c.qDx[k] = float(t.q[k][1]);
-    c.qTile[k] = float(t.q[k][0] + t.q[k][1] * tx + t.q[k][2] * ty);
-    c.qTileDy[k] = float(t.q[k][2]);
-    c.qTile8[k] = splat(c.qTile[k]);
-    c.qDx8[k] = splat(c.qDx[k]);
-    c.qDy8[k] = splat(c.qTileDy[k]);
-  }
-  c.flip8 = splat(t.backFacing ? -1.0f : 1.0f);
-  // Only the varyings and colours shadeLanes reads.
-  const bool geometry = (c.phong && !d.shade.unlit) || view.writeSurface;
-  const bool uv = c.textured || view.writeSurface;
-  for (int k = 0; k < 3; ++k) {
-    if (geometry)
-      for (int m = VARYING_EYE_POSITION; m < VARYING_EYE_NORMAL + 3; ++m) c.varying8[k][m] = splat(t.varyings[k][m]);
-    if (uv)
-      for (int m = VARYING_UV; m < VARYING_UV + 2; ++m) c.varying8[k][m] = splat(t.varyings[k][m]);
-    if (!c.phong && !d.shade.unlit && (k == 0 || !c.flatColour))
-      for (int i = 0; i < 4; ++i) c.colour8[k][i] = splat(t.colour[k][i]);
-  }
-  if (c.textured) {
-    c.nuDx = c.nuDy = c.nvDx = c.nvDy = c.dDx = c.dDy = 0.0f;
-    for (int k = 0; k < 3; ++k) {
-      const float u = t.varyings[k][VARYING_UV], v = t.varyings[k][VARYING_UV + 1];
-      c.nuDx += float(t.q[k][1]) * u;
-      c.nuDy += float(t.q[k][2]) * u;
-      c.nvDx += float(t.q[k][1]) * v;
-      c.nvDy += float(t.q[k][2]) * v;
-      c.dDx += float(t.q[k][1]);
-      c.dDy += float(t.q[k][2]);
-    }
-  }
+  alignas(32) float local[SHADE_FIELDS];
+  float* f = record ? record : local;
+  shadeRecord(t, tile, c, f);
+  // Only the fields shadeLanes reads.
+  auto splatFields = [&](int first, int count) {
+    for (int i = first; i < first + count; ++i) c.f[i] = splat(f[i]);
+  };
+  splatFields(F_Q_TILE, 10);  // not F_ID: shadeVisible writes the id from the record
+  if (c.geometry) splatFields(F_GEOMETRY, 18);
+  if (c.uv) splatFields(F_UV, 6);
+  if (c.colours) splatFields(F_COLOUR, c.flatColour ? 4 : 12);
+  if (c.textured) splatFields(F_TEXTURE, 6);
 }
 
 // The shading pass (several samples, blended or alpha-tested draws, coverage counts), specialized
@@ -385,10 +452,7 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
       if (tile.surface)
         for (uint32_t m = anyPass; m; m &= m - 1) {
           const int j = std::countr_zero(m);
-          SurfaceSample& out = tile.surface[size_t(y) * size_t(view.width) + size_t(bx + j)];
-          out.eyePosition = Vec3f(sh.position[0][j], sh.position[1][j], sh.position[2][j]);
-          out.eyeNormal = Vec3f(sh.normal[0][j], sh.normal[1][j], sh.normal[2][j]);
-          out.uv = Vec2f(sh.uv[0][j], sh.uv[1][j]);
+          writeSurface(tile, sh, j, li + size_t(j));
         }
       tile.fragments += uint64_t(std::popcount(anyPass));
       return;
@@ -732,14 +796,77 @@ void shadeVisible(const TriangleInTile& c, const uint32_t* index, int n, TileCon
     }
   }
   if (tile.surface)
-    for (int j = 0; j < n; ++j) {
-      const size_t i = index[j];
-      const int x = tile.rect.x0 + int(i % TILE_SIZE), y = tile.rect.y0 + int(i / TILE_SIZE);
-      SurfaceSample& out = tile.surface[size_t(y) * size_t(c.view->width) + size_t(x)];
-      out.eyePosition = Vec3f(sh.position[0][j], sh.position[1][j], sh.position[2][j]);
-      out.eyeNormal = Vec3f(sh.normal[0][j], sh.normal[1][j], sh.normal[2][j]);
-      out.uv = Vec2f(sh.uv[0][j], sh.uv[1][j]);
-    }
+    for (int j = 0; j < n; ++j) writeSurface(tile, sh, j, index[j]);
+}
+
+// Eight rows of eight floats (rows[j][0..7]) as eight columns: out[i] lane j = rows[j][i].
+inline void transpose8(const float* const rows[simd::LANES], vf8 out[simd::LANES]) noexcept {
+#if defined(__AVX2__)
+  __m256 r[8];
+  for (int j = 0; j < 8; ++j) r[j] = _mm256_load_ps(rows[j]);
+  __m256 t[8], u[8];
+  for (int j = 0; j < 8; j += 2) {
+    t[j] = _mm256_unpacklo_ps(r[j], r[j + 1]);
+    t[j + 1] = _mm256_unpackhi_ps(r[j], r[j + 1]);
+  }
+  for (int j = 0; j < 8; j += 4) {
+    u[j] = _mm256_shuffle_ps(t[j], t[j + 2], 0x44);
+    u[j + 1] = _mm256_shuffle_ps(t[j], t[j + 2], 0xEE);
+    u[j + 2] = _mm256_shuffle_ps(t[j + 1], t[j + 3], 0x44);
+    u[j + 3] = _mm256_shuffle_ps(t[j + 1], t[j + 3], 0xEE);
+  }
+  for (int i = 0; i < 4; ++i) {
+    out[i] = (vf8)_mm256_permute2f128_ps(u[i], u[i + 4], 0x20);
+    out[i + 4] = (vf8)_mm256_permute2f128_ps(u[i], u[i + 4], 0x31);
+  }
+#else
+  for (int i = 0; i < simd::LANES; ++i)
+    for (int j = 0; j < simd::LANES; ++j) out[i][j] = rows[j][i];
+#endif
+}
+
+// A deferred triangle with fewer visible pixels in a tile than this is shaded in mixed batches
+// (shadeRecord + a transpose per lane: about 100 instructions a pixel, against about 560 for a
+// group of eight from its own splats, plus about 150 to make them); so is the tail of a longer
+// list when it has at most MIXED_TAIL_PIXELS pixels. (Measured with callgrind on tori-100k.)
+constexpr uint32_t MIXED_LIST_PIXELS = 6;
+constexpr uint32_t MIXED_TAIL_PIXELS = 4;
+
+// Up to eight visible pixels of several small triangles of one draw, shaded together. Slots past
+// `count` hold earlier batches' entries (valid indices: their lanes are shaded, never stored).
+struct MixedBatch {
+  uint32_t index[simd::LANES] = {};     // tile-local pixel
+  uint32_t triangle[simd::LANES] = {};  // index into visTriangles (and shadeRecords)
+  int count = 0;
+};
+
+// Shades a mixed batch: c holds the draw's flags; each lane's shading fields are its triangle's
+// record (blocks: shadeBlocks(c)). Per lane the same arithmetic as shadeVisible's splats, so a
+// pixel's colour does not depend on which path shaded it.
+void shadeMixed(TriangleInTile& c, uint32_t blocks, MixedBatch& batch, TileContext& tile) noexcept {
+  TileBuffers& buf = *tile.buffers;
+  const int n = batch.count;
+  batch.count = 0;
+  const TileBuffers::ShadeRecord* records = buf.shadeRecords.data();
+  for (uint32_t m = blocks; m; m &= m - 1) {
+    const int b = std::countr_zero(m);
+    const float* at[simd::LANES];
+    for (int j = 0; j < simd::LANES; ++j) at[j] = records[batch.triangle[j]].f + simd::LANES * b;
+    transpose8(at, c.f + simd::LANES * b);
+  }
+  const vi8 li = (vi8)simd::loadu(batch.index);
+  const vf8 fx = __builtin_convertvector(li & (TILE_SIZE - 1), vf8);
+  const vf8 fy = __builtin_convertvector(li >> std::countr_zero(unsigned(TILE_SIZE)), vf8);
+  Shaded sh;
+  shadeLanes(c, fx, fy, (1u << n) - 1u, sh);
+  const vu8 packed = packSrgba8x8(sh.rgba);
+  const vu8 ids = (vu8)c.f[F_ID];
+  for (int j = 0; j < n; ++j) {
+    const uint32_t i = batch.index[j];
+    buf.colour[i] = packed[j];
+    buf.id[i] = ids[j];
+    if (tile.surface) writeSurface(tile, sh, j, i);
+  }
 }
 
 }  // namespace
@@ -781,22 +908,52 @@ void resolveVisibility(TileContext& tile) noexcept {
         used &= ~mine;
       } while (used);
     }
+  // A triangle with at least eight visible pixels is shaded from its own splat constants; the
+  // pixels of smaller ones (most of a detailed model's triangles cover one to three) are batched
+  // eight at a time across the triangles of a draw, each lane with its triangle's shading
+  // record: lanes are not left idle.
+  if (buf.shadeRecords.size() < n) buf.shadeRecords.resize(n);
   LightVectors8 lights;
-  const DrawState* lightsOf = nullptr;  // the draw `lights` were splat for
+  const DrawState* drawOf = nullptr;  // the draw `lights` and `mixed` were made for
+  TriangleInTile mixed;
+  uint32_t blocks = 0;
+  MixedBatch batch;
   for (size_t k = 0; k < n; ++k) {
     const uint32_t first = buf.visStart[k], last = buf.visFill[k];
     if (first == last) continue;
     const TriangleRecord& t = *buf.visTriangles[k].triangle;
     const DrawState& d = *buf.visTriangles[k].draw;
-    if (&d != lightsOf) {
+    if (&d != drawOf) {
+      if (batch.count) shadeMixed(mixed, blocks, batch, tile);
       splatLights(d.shade, lights);
-      lightsOf = &d;
+      drawOf = &d;
+      prepareDrawInTile(d, *tile.view, mixed, &lights);
+      mixed.t = nullptr;
+      blocks = shadeBlocks(mixed);
     }
-    TriangleInTile c;
-    prepareTriangleInTile<1>(t, d, tile, c, &lights, false);
-    for (uint32_t i = first; i < last; i += simd::LANES)
-      shadeVisible(c, pixels + i, last - i < uint32_t(simd::LANES) ? int(last - i) : simd::LANES, tile);
+    // Whole groups of eight from the triangle's splats; a short list, or a list's last few
+    // pixels, join the mixed batch (cheaper per pixel than a group of eight with idle lanes).
+    uint32_t mixedFrom = first;
+    float* record = buf.shadeRecords[k].f;
+    if (last - first >= MIXED_LIST_PIXELS) {
+      TriangleInTile c;
+      prepareTriangleInTile<1>(t, d, tile, c, &lights, false, record);
+      const uint32_t tail = (last - first) % uint32_t(simd::LANES);
+      const uint32_t splatEnd = tail <= MIXED_TAIL_PIXELS ? last - tail : last;
+      for (uint32_t i = first; i < splatEnd; i += simd::LANES)
+        shadeVisible(c, pixels + i, splatEnd - i < uint32_t(simd::LANES) ? int(splatEnd - i) : simd::LANES, tile);
+      if (splatEnd == last) continue;
+      mixedFrom = splatEnd;
+    } else {
+      shadeRecord(t, tile, mixed, record);
+    }
+    for (uint32_t i = mixedFrom; i < last; ++i) {
+      batch.index[batch.count] = pixels[i];
+      batch.triangle[batch.count] = uint32_t(k);
+      if (++batch.count == simd::LANES) shadeMixed(mixed, blocks, batch, tile);
+    }
   }
+  if (batch.count) shadeMixed(mixed, blocks, batch, tile);
   buf.visTriangles.clear();
 }
 

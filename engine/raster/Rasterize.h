@@ -9,6 +9,9 @@
 
 namespace cavern::raster {
 
+// Floats in one triangle's shading record (seven blocks of eight lanes).
+inline constexpr int SHADE_RECORD_FLOATS = 56;
+
 // One worker's tile-local buffers (a tile at a time). Sample s of local pixel i (row-major,
 // TILE_SIZE wide) is at [s * TILE_PIXELS + i]. Each has LANES elements of slack at the end: a
 // lane run that starts near a row's end reads (and writes back unchanged) past it.
@@ -31,6 +34,12 @@ struct TileBuffers {
   std::vector<Deferred> visTriangles;
   std::vector<uint32_t> visStart, visFill;  // resolveVisibility: each list's start and end
   std::vector<uint32_t> visPixels;
+  // Per deferred triangle with few visible pixels: its shading constants in the tile (the
+  // ShadeField layout of Rasterize.cpp), read eight triangles at a time by a transpose.
+  struct alignas(32) ShadeRecord {
+    float f[SHADE_RECORD_FLOATS] = {};
+  };
+  std::vector<ShadeRecord> shadeRecords;
 
   TileBuffers();
 };
