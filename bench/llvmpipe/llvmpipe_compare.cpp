@@ -267,7 +267,11 @@ Result runCave(const Scene& scene, const DisplayConfig& display, const Options& 
   std::optional<FrameRenderer> renderer;
   std::vector<std::function<void()>> renderers;
   if (o.runCavern) {
-    renderer.emplace(display, scene, FrameRendererOptions{o.threads});
+    // Colour and depth, as the GL side writes (and as the single views: writeIds = false).
+    FrameRendererOptions options;
+    options.threads = o.threads;
+    options.ids = false;
+    renderer.emplace(display, scene, options);
     renderers.push_back([&] { renderer->render(head, frame); });
   }
   if (gl) {
