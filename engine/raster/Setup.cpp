@@ -2,7 +2,11 @@
 #include "Setup.h"
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 namespace cavern::raster {
 
@@ -16,13 +20,6 @@ typedef int32_t vi4 __attribute__((vector_size(16)));
 vd4 splatd(double a) noexcept { return vd4{a, a, a, a}; }
 vi4 vmin(vi4 a, vi4 b) noexcept { return a < b ? a : b; }
 vi4 vmax(vi4 a, vi4 b) noexcept { return a > b ? a : b; }
-
-// (sx, sy, -sx, -sy) of a vertex: the lanes whose minimum over a triangle is its bounding box.
-template <class V>
-vi4 corners(const V& v) noexcept {
-  const int32_t x = int32_t(v.sx), y = int32_t(v.sy);
-  return vi4{x, y, -x, -y};
-}
 
 }  // namespace
 
@@ -45,10 +42,76 @@ bool setupVertexFromClip(const ClipVertex& v, const ViewConstants& view, float* 
 
 namespace {
 
+typedef int64_t vl4 __attribute__((vector_size(32)));
+typedef float vf4 __attribute__((vector_size(16)));
+
+// The exact signed products of the low 32 bits of each lane (one vpmuldq with AVX2).
+vl4 mulLow32(vl4 a, vl4 b) noexcept {
+#if defined(__AVX2__)
+  return (vl4)_mm256_mul_epi32((__m256i)a, (__m256i)b);
+#else
+  vl4 r;
+  for (int i = 0; i < 4; ++i) r[i] = int64_t(int32_t(a[i])) * int64_t(int32_t(b[i]));
+  return r;
+#endif
+}
+
+// Sign-extended to 64-bit lanes (one vpmovsxdq with AVX2; GCC splits the generic conversion).
+vl4 widen(vi4 a) noexcept {
+#if defined(__AVX2__)
+  return (vl4)_mm256_cvtepi32_epi64((__m128i)a);
+#else
+  return __builtin_convertvector(a, vl4);
+#endif
+}
+
+// (sx, sy, sx, sy) of a vertex (32 bits hold them: |s| <= SNAP_LIMIT_PX * ONE = 2^25).
+vi4 snappedXY(const TransformedVertex& v) noexcept {
+  int64_t xy;
+  std::memcpy(&xy, &v.sx, sizeof xy);  // sx, sy adjacent
+  typedef int64_t vl2 __attribute__((vector_size(16)));
+  return (vi4)(vl2{xy, xy});
+}
+vi4 snappedXY(const SetupVertex& v) noexcept {
+  const int32_t x = int32_t(v.sx), y = int32_t(v.sy);
+  return vi4{x, y, x, y};
+}
+
+// (px, py, invW, depth): adjacent doubles in both vertex types.
+vd4 screenOf(const TransformedVertex& v) noexcept {
+  static_assert(offsetof(TransformedVertex, py) == offsetof(TransformedVertex, px) + 8 &&
+                offsetof(TransformedVertex, invW) == offsetof(TransformedVertex, px) + 16 &&
+                offsetof(TransformedVertex, depth) == offsetof(TransformedVertex, px) + 24);
+  vd4 r;
+  std::memcpy(&r, &v.px, sizeof r);
+  return r;
+}
+vd4 screenOf(const SetupVertex& v) noexcept {
+  static_assert(offsetof(SetupVertex, py) == offsetof(SetupVertex, px) + 8 &&
+                offsetof(SetupVertex, invW) == offsetof(SetupVertex, px) + 16 &&
+                offsetof(SetupVertex, depth) == offsetof(SetupVertex, px) + 24);
+  vd4 r;
+  std::memcpy(&r, &v.px, sizeof r);
+  return r;
+}
+
+const float* varyingsOf(const TransformedVertex& v) noexcept { return v.varyings; }
+const float* varyingsOf(const SetupVertex& v) noexcept { return v.varyings; }
+
+// Stores a vector's bytes at `offset` into the record. The edge arrays (3 lanes used) are written
+// with whole-vector stores, in field order: each store's spare lane lands in the next field,
+// which the next store (or a later field's) overwrites.
+template <class T>
+void storeAt(TriangleRecord& t, size_t offset, const T& v) noexcept {
+  std::memcpy(reinterpret_cast<char*>(&t) + offset, &v, sizeof v);
+}
+
 // Set-up of (a, b, c) whose snapped area (nonzero) is known; V is SetupVertex or
-// TransformedVertex (the same fields: sx, sy, px, py, invW, depth, varyings).
+// TransformedVertex (the same fields: sx, sy, px, py, invW, depth, varyings). The three edges,
+// and the three barycentric planes, are computed in the lanes of one vector each; every lane
+// performs exactly the scalar formula of the spec (setup_stage_test checks the bits).
 template <class V>
-SetupResult setupWithArea(const V& a, const V& b, const V& c, int64_t area, int requiredSign,
+[[gnu::always_inline]] inline SetupResult setupWithArea(const V& a, const V& b, const V& c, int64_t area, int requiredSign,
                           const ViewConstants& view, int& screenSign, TriangleRecord& t) noexcept {
   const int sign = area > 0 ? 1 : -1;
   screenSign = sign;
@@ -63,85 +126,104 @@ SetupResult setupWithArea(const V& a, const V& b, const V& c, int64_t area, int 
   //   x1 = floor((maxX - HALF + reach) / ONE) + 1 = ((reach - HALF - (-maxX)) >> SUBPIXEL_BITS) + 1
   // (>> of a negative value is arithmetic), clamped to the viewport. 32 bits hold every term:
   // snapped coordinates are within SNAP_LIMIT_PX * ONE = 2^25.
-  const vi4 p0 = corners(*v[0]), p1 = corners(*v[1]), p2 = corners(*v[2]);
-  const vi4 m = vmin(vmin(p0, p1), p2);
+  const vi4 p0 = snappedXY(*v[0]), p1 = snappedXY(*v[1]), p2 = snappedXY(*v[2]);
+  const vi4 lo = vmin(vmin(p0, p1), p2), hi = vmax(vmax(p0, p1), p2);
+  const vi4 m = __builtin_shufflevector(lo, -hi, 0, 1, 6, 7);
   const int32_t reach = view.sampleReach, half = int32_t(HALF);
   const vi4 s = (vi4{half + reach, half + reach, reach - half, reach - half} - m) >> SUBPIXEL_BITS;
   const vi4 box = vmin(vmax(s * vi4{-1, -1, 1, 1} + vi4{0, 0, 1, 1}, vi4{0, 0, 0, 0}),
                        vi4{view.width, view.height, view.width, view.height});
-  t.bounds.x0 = box[0];
-  t.bounds.y0 = box[1];
-  t.bounds.x1 = box[2];
-  t.bounds.y1 = box[3];
-  if (t.bounds.empty()) return SetupResult::NoSamples;
-  t.originX = t.bounds.x0;
-  t.originY = t.bounds.y0;
-  t.small = -m[2] - m[0] <= SMALL_TRIANGLE_PX * SUBPIXEL_ONE && -m[3] - m[1] <= SMALL_TRIANGLE_PX * SUBPIXEL_ONE;
+  static_assert(sizeof(PixelRect) == sizeof(vi4) && offsetof(TriangleRecord, bounds) == 0 &&
+                offsetof(TriangleRecord, originY) == offsetof(TriangleRecord, originX) + 4);
+  storeAt(t, 0, box);  // bounds (x0, y0, x1, y1)
+  if (box[0] >= box[2] || box[1] >= box[3]) return SetupResult::NoSamples;
+  const int32_t originX = box[0], originY = box[1];
+  storeAt(t, offsetof(TriangleRecord, originX), __builtin_shufflevector(box, box, 0, 1));
+  const vi4 extent = hi - lo;  // maxX - minX, maxY - minY
+  t.small = extent[0] <= SMALL_TRIANGLE_PX * SUBPIXEL_ONE && extent[1] <= SMALL_TRIANGLE_PX * SUBPIXEL_ONE;
 
-  const int64_t originSx = ONE * t.originX + HALF, originSy = ONE * t.originY + HALF;
-  for (int k = 0; k < 3; ++k) {
-    const V& p = *v[k];
-    const V& q = *v[k == 2 ? 0 : k + 1];
-    const int64_t dx = int64_t(q.sx) - p.sx, dy = int64_t(q.sy) - p.sy;
-    // Top-left rule in pixel coordinates (y down) with a positive area: a left edge goes up
-    // (dy < 0), a top edge is horizontal going right. Other edges exclude samples on them.
-    const bool topLeft = dy < 0 || (dy == 0 && dx > 0);
-    t.edgeC[k] = dx * (originSy - p.sy) - dy * (originSx - p.sx) - (topLeft ? 0 : 1);
-    t.edgeA[k] = -dy * ONE;
-    t.edgeB[k] = dx * ONE;
-    t.edgeSubA[k] = int32_t(-dy);
-    t.edgeSubB[k] = int32_t(dx);
-  }
+  // Edge k from vertex k to k + 1: lanes k = 0, 1, 2 (lane 3 repeats lane 0). Differences and
+  // offsets from the origin fit in 32 bits (2^26); their products are exact 64-bit ones.
+  const vi4 xy01 = __builtin_shufflevector(p0, p1, 0, 4, 1, 5);  // x0 x1 y0 y1
+  const vi4 X = __builtin_shufflevector(xy01, p2, 0, 1, 4, 0), Y = __builtin_shufflevector(xy01, p2, 2, 3, 5, 2);
+  const vi4 dX = __builtin_shufflevector(X, X, 1, 2, 0, 1) - X, dY = __builtin_shufflevector(Y, Y, 1, 2, 0, 1) - Y;
+  const int32_t originSx = int32_t(ONE) * originX + half, originSy = int32_t(ONE) * originY + half;
+  const vi4 toOriginX = vi4{originSx, originSx, originSx, originSx} - X;
+  const vi4 toOriginY = vi4{originSy, originSy, originSy, originSy} - Y;
+  // Top-left rule in pixel coordinates (y down) with a positive area: a left edge goes up
+  // (dy < 0), a top edge is horizontal going right. Other edges exclude samples on them
+  // (E - 1; topLeft lanes are all ones, -1, so E - 1 - topLeft is E there).
+  const vi4 topLeft = (dY < 0) | ((dY == 0) & (dX > 0));
+  const vl4 dXl = widen(dX), dYl = widen(dY);
+  const vl4 edgeC = mulLow32(dXl, widen(toOriginY)) - mulLow32(dYl, widen(toOriginX)) - 1 - widen(topLeft);
+  storeAt(t, offsetof(TriangleRecord, edgeC), edgeC);
+  storeAt(t, offsetof(TriangleRecord, edgeA), -(dYl << SUBPIXEL_BITS));  // -dy * ONE
+  storeAt(t, offsetof(TriangleRecord, edgeB), dXl << SUBPIXEL_BITS);     // dx * ONE
+  storeAt(t, offsetof(TriangleRecord, edgeSubA), -dY);
+  storeAt(t, offsetof(TriangleRecord, edgeSubB), dX);
+  static_assert(offsetof(TriangleRecord, edgeA) == offsetof(TriangleRecord, edgeC) + 24 &&
+                offsetof(TriangleRecord, edgeB) == offsetof(TriangleRecord, edgeA) + 24 &&
+                offsetof(TriangleRecord, edgeSubA) == offsetof(TriangleRecord, edgeB) + 24 &&
+                offsetof(TriangleRecord, edgeSubB) == offsetof(TriangleRecord, edgeSubA) + 12 &&
+                offsetof(TriangleRecord, q) == offsetof(TriangleRecord, edgeSubB) + 12,
+                "the edge stores spill one lane into the next field, written after them");
 
   // Interpolation planes from the unsnapped positions (the true geometry); from the snapped ones
   // when snapping changed the sign of a sliver's area or the unsnapped area vanished.
-  double qx[3], qy[3];
-  for (int k = 0; k < 3; ++k) {
-    qx[k] = v[k]->px;
-    qy[k] = v[k]->py;
+  vd4 s0 = screenOf(*v[0]), s1 = screenOf(*v[1]), s2 = screenOf(*v[2]);  // (px, py, invW, depth)
+  double areaD = (s1[0] - s0[0]) * (s2[1] - s0[1]) - (s2[0] - s0[0]) * (s1[1] - s0[1]);
+  if (!(areaD > 0.0) || !std::isfinite(areaD)) [[unlikely]] {
+    s0 = vd4{double(v[0]->sx) / double(ONE), double(v[0]->sy) / double(ONE), s0[2], s0[3]};
+    s1 = vd4{double(v[1]->sx) / double(ONE), double(v[1]->sy) / double(ONE), s1[2], s1[3]};
+    s2 = vd4{double(v[2]->sx) / double(ONE), double(v[2]->sy) / double(ONE), s2[2], s2[3]};
+    areaD = (s1[0] - s0[0]) * (s2[1] - s0[1]) - (s2[0] - s0[0]) * (s1[1] - s0[1]);
   }
-  double areaD = (qx[1] - qx[0]) * (qy[2] - qy[0]) - (qx[2] - qx[0]) * (qy[1] - qy[0]);
-  if (!(areaD > 0.0) || !std::isfinite(areaD)) {
-    for (int k = 0; k < 3; ++k) {
-      qx[k] = double(v[k]->sx) / double(ONE);
-      qy[k] = double(v[k]->sy) / double(ONE);
-    }
-    areaD = (qx[1] - qx[0]) * (qy[2] - qy[0]) - (qx[2] - qx[0]) * (qy[1] - qy[0]);
-  }
-  const double ox = t.originX + 0.5, oy = t.originY + 0.5;
+  const double ox = originX + 0.5, oy = originY + 0.5;
   const double invArea = 1.0 / areaD;
+  // Transposed: qx = (qx0, qx1, qx2, qx0), qy likewise, and the vertices' depths.
+  const vd4 lo01 = __builtin_shufflevector(s0, s1, 0, 4, 2, 6);  // px0 px1 invW0 invW1
+  const vd4 hi01 = __builtin_shufflevector(s0, s1, 1, 5, 3, 7);  // py0 py1 depth0 depth1
+  const vd4 QX = __builtin_shufflevector(lo01, s2, 0, 1, 4, 0);
+  const vd4 QY = __builtin_shufflevector(hi01, s2, 0, 1, 5, 0);
+  const vd4 depth = __builtin_shufflevector(hi01, s2, 2, 3, 7, 2);
   // lambda_k is 1 at vertex k and 0 on the opposite edge (k1, k2) = (k + 1, k + 2) mod 3: the
   // three k in the lanes of one vector (each lane the scalar formula, so bit for bit the same).
   // (Lane 3 repeats lane 0: a zero there makes GCC emit a register-to-register vmovq, which
   // valgrind 3.19 cannot decode, and the benchmarks count instructions under callgrind.)
-  const vd4 X1 = {qx[1], qx[2], qx[0], qx[1]}, X2 = {qx[2], qx[0], qx[1], qx[2]};
-  const vd4 Y1 = {qy[1], qy[2], qy[0], qy[1]}, Y2 = {qy[2], qy[0], qy[1], qy[2]};
+  const vd4 X1 = __builtin_shufflevector(QX, QX, 1, 2, 0, 1), X2 = __builtin_shufflevector(QX, QX, 2, 0, 1, 2);
+  const vd4 Y1 = __builtin_shufflevector(QY, QY, 1, 2, 0, 1), Y2 = __builtin_shufflevector(QY, QY, 2, 0, 1, 2);
   const vd4 OX = splatd(ox), OY = splatd(oy), IA = splatd(invArea);
   const vd4 lambdaAtOrigin = ((X1 - OX) * (Y2 - OY) - (X2 - OX) * (Y1 - OY)) * IA;
   const vd4 lambdaDx = (Y1 - Y2) * IA;
   const vd4 lambdaDy = (X2 - X1) * IA;
-  const vd4 invW = {v[0]->invW, v[1]->invW, v[2]->invW, v[0]->invW};
-  const vd4 depth = {v[0]->depth, v[1]->depth, v[2]->depth, v[0]->depth};
-  const vd4 q0 = lambdaAtOrigin * invW, q1 = lambdaDx * invW, q2 = lambdaDy * invW;
-  const vd4 d0 = lambdaAtOrigin * depth, d1 = lambdaDx * depth, d2 = lambdaDy * depth;
+  // Per vertex k: (lambdaAtOrigin, lambdaDx, lambdaDy)[k], times 1/w_k for q_k and z_k/w_k for
+  // depth, whose three planes are summed over k in vertex order from 0.0, as a scalar loop would.
+  const vd4 l01 = __builtin_shufflevector(lambdaAtOrigin, lambdaDx, 0, 4, 1, 5);  // L0[0] Lx[0] L0[1] Lx[1]
+  const vd4 l2 = __builtin_shufflevector(lambdaAtOrigin, lambdaDx, 2, 6, 2, 6);   // L0[2] Lx[2] ..
+  const vd4 row[3] = {__builtin_shufflevector(l01, lambdaDy, 0, 1, 4, 4),
+                      __builtin_shufflevector(l01, lambdaDy, 2, 3, 5, 5),
+                      __builtin_shufflevector(l2, lambdaDy, 0, 1, 6, 6)};
+  const vd4 invW[3] = {splatd(s0[2]), splatd(s1[2]), splatd(s2[2])};
+  const vd4 z[3] = {splatd(s0[3]), splatd(s1[3]), splatd(s2[3])};
+  vd4 depthPlane = splatd(0.0);
   for (int k = 0; k < 3; ++k) {
-    t.q[k][0] = q0[k];
-    t.q[k][1] = q1[k];
-    t.q[k][2] = q2[k];
+    storeAt(t, offsetof(TriangleRecord, q) + k * sizeof t.q[k], row[k] * invW[k]);
+    depthPlane = depthPlane + row[k] * z[k];
   }
-  // Summed in vertex order from 0.0, as a scalar loop would.
-  t.depth[0] = ((0.0 + d0[0]) + d0[1]) + d0[2];
-  t.depth[1] = ((0.0 + d1[0]) + d1[1]) + d1[2];
-  t.depth[2] = ((0.0 + d2[0]) + d2[1]) + d2[2];
-  float depthMin = 0, depthMax = 0;
-  for (int k = 0; k < 3; ++k) {
-    const float depthF = float(v[k]->depth);
-    depthMin = k == 0 || depthF < depthMin ? depthF : depthMin;
-    depthMax = k == 0 || depthF > depthMax ? depthF : depthMax;
-    std::memcpy(t.varyings[k], &v[k]->varyings[0], sizeof t.varyings[k]);
+  storeAt(t, offsetof(TriangleRecord, depth), depthPlane);
+  static_assert(offsetof(TriangleRecord, depth) == offsetof(TriangleRecord, q) + sizeof t.q &&
+                offsetof(TriangleRecord, depthMin) == offsetof(TriangleRecord, depth) + sizeof t.depth &&
+                offsetof(TriangleRecord, depthMax) == offsetof(TriangleRecord, depthMin) + 4);
+  // Range of the vertices' float depths, taken in vertex order as min/max (d < m ? d : m).
+  const vf4 depthF = __builtin_convertvector(depth, vf4);
+  float depthMin = depthF[0], depthMax = depthF[0];
+  for (int k = 1; k < 3; ++k) {
+    depthMin = depthF[k] < depthMin ? depthF[k] : depthMin;
+    depthMax = depthF[k] > depthMax ? depthF[k] : depthMax;
   }
   t.depthMin = depthMin;
   t.depthMax = depthMax;
+  for (int k = 0; k < 3; ++k) std::memcpy(t.varyings[k], varyingsOf(*v[k]), sizeof t.varyings[k]);
   return SetupResult::Ok;
 }
 

@@ -1,0 +1,151 @@
+// White-box test of triangle set-up at the limits its vector lanes rely on: snapped coordinates
+// anywhere within SNAP_LIMIT_PX (set-up computes edge differences and offsets from the origin in
+// 32-bit lanes, their products in 64 bits), the largest viewport, and sample offsets (a nonzero
+// sampleReach widens the bounding box). Every field is compared with the spec's formulas in
+// int64 and double, evaluated one scalar at a time, for both entry points.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "../../../engine/raster/Setup.h"
+#include "StageTestUtil.h"
+
+namespace rastertest {
+namespace {
+
+constexpr int64_t ONE = SUBPIXEL_ONE;
+
+int64_t floorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// The record set-up must produce for (a, b, c), ordered to a positive snapped area; false when
+// no pixel's samples can be in the bounding box.
+bool expectRecord(const TransformedVertex* v[3], const ViewConstants& view, const TriangleRecord& t) {
+  int64_t minX = v[0]->sx, maxX = minX, minY = v[0]->sy, maxY = minY;
+  for (int i = 1; i < 3; ++i) {
+    minX = std::min<int64_t>(minX, v[i]->sx);
+    maxX = std::max<int64_t>(maxX, v[i]->sx);
+    minY = std::min<int64_t>(minY, v[i]->sy);
+    maxY = std::max<int64_t>(maxY, v[i]->sy);
+  }
+  const int64_t half = ONE / 2, reach = view.sampleReach;
+  auto clampTo = [](int64_t x, int hi) { return int(std::clamp<int64_t>(x, 0, hi)); };
+  const PixelRect bounds{clampTo(-floorDiv(-(minX - half - reach), ONE), view.width),
+                         clampTo(-floorDiv(-(minY - half - reach), ONE), view.height),
+                         clampTo(floorDiv(maxX - half + reach, ONE) + 1, view.width),
+                         clampTo(floorDiv(maxY - half + reach, ONE) + 1, view.height)};
+  if (bounds.empty()) return false;
+  EXPECT_EQ(t.bounds.x0, bounds.x0);
+  EXPECT_EQ(t.bounds.y0, bounds.y0);
+  EXPECT_EQ(t.bounds.x1, bounds.x1);
+  EXPECT_EQ(t.bounds.y1, bounds.y1);
+  EXPECT_EQ(t.originX, bounds.x0);
+  EXPECT_EQ(t.originY, bounds.y0);
+  EXPECT_EQ(t.small, maxX - minX <= SMALL_TRIANGLE_PX * ONE && maxY - minY <= SMALL_TRIANGLE_PX * ONE);
+  const int64_t osx = ONE * t.originX + half, osy = ONE * t.originY + half;
+  for (int k = 0; k < 3; ++k) {
+    const TransformedVertex& p = *v[k];
+    const TransformedVertex& q = *v[(k + 1) % 3];
+    const int64_t dx = int64_t(q.sx) - p.sx, dy = int64_t(q.sy) - p.sy;
+    const bool topLeft = dy < 0 || (dy == 0 && dx > 0);
+    EXPECT_EQ(t.edgeC[k], dx * (osy - p.sy) - dy * (osx - p.sx) - (topLeft ? 0 : 1));
+    EXPECT_EQ(t.edgeA[k], -dy * ONE);
+    EXPECT_EQ(t.edgeB[k], dx * ONE);
+    EXPECT_EQ(t.edgeSubA[k], int32_t(-dy));
+    EXPECT_EQ(t.edgeSubB[k], int32_t(dx));
+  }
+  double qx[3], qy[3];
+  for (int k = 0; k < 3; ++k) {
+    qx[k] = v[k]->px;
+    qy[k] = v[k]->py;
+  }
+  double area = (qx[1] - qx[0]) * (qy[2] - qy[0]) - (qx[2] - qx[0]) * (qy[1] - qy[0]);
+  if (!(area > 0.0) || !std::isfinite(area)) {
+    for (int k = 0; k < 3; ++k) {
+      qx[k] = double(v[k]->sx) / double(ONE);
+      qy[k] = double(v[k]->sy) / double(ONE);
+    }
+    area = (qx[1] - qx[0]) * (qy[2] - qy[0]) - (qx[2] - qx[0]) * (qy[1] - qy[0]);
+  }
+  const double ox = t.originX + 0.5, oy = t.originY + 0.5, invArea = 1.0 / area;
+  double depth[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; ++k) {
+    const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    const double l0 = ((qx[k1] - ox) * (qy[k2] - oy) - (qx[k2] - ox) * (qy[k1] - oy)) * invArea;
+    const double lx = (qy[k1] - qy[k2]) * invArea;
+    const double ly = (qx[k2] - qx[k1]) * invArea;
+    EXPECT_TRUE(sameBits(t.q[k][0], l0 * v[k]->invW));
+    EXPECT_TRUE(sameBits(t.q[k][1], lx * v[k]->invW));
+    EXPECT_TRUE(sameBits(t.q[k][2], ly * v[k]->invW));
+    depth[0] += l0 * v[k]->depth;
+    depth[1] += lx * v[k]->depth;
+    depth[2] += ly * v[k]->depth;
+    for (int m = 0; m < VARYING_COUNT; ++m) EXPECT_TRUE(sameBits(t.varyings[k][m], v[k]->varyings[m]));
+  }
+  for (int j = 0; j < 3; ++j) EXPECT_TRUE(sameBits(t.depth[j], depth[j]));
+  const float d[3] = {float(v[0]->depth), float(v[1]->depth), float(v[2]->depth)};
+  EXPECT_EQ(t.depthMin, std::min({d[0], d[1], d[2]}));
+  EXPECT_EQ(t.depthMax, std::max({d[0], d[1], d[2]}));
+  return true;
+}
+
+TEST(SetupExtremes, RecordsMatchTheScalarFormulasUpToTheSnapLimit) {
+  std::mt19937 rng(5);
+  const double limit = SNAP_LIMIT_PX;
+  std::uniform_real_distribution<double> anywhere(-limit, limit), unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 3);
+  const int32_t reaches[] = {0, 1, 96, 127};
+  int checked = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    ViewConstants view = viewConstants(trial % 2 ? MAX_VIEWPORT_PX : 1280, trial % 2 ? MAX_VIEWPORT_PX : 1024);
+    view.sampleReach = reaches[trial % 4];
+    TransformedVertex tv[3];
+    // Vertices anywhere within the snap limit, at its corners, or near the viewport (so that many
+    // triangles keep samples and their edge functions are large at the origin pixel).
+    for (int i = 0; i < 3; ++i) {
+      TransformedVertex& v = tv[i];
+      switch (pick(rng)) {
+        case 0:
+          v.px = anywhere(rng), v.py = anywhere(rng);
+          break;
+        case 1:
+          v.px = unit(rng) > 0 ? limit : -limit, v.py = unit(rng) > 0 ? limit : -limit;
+          break;
+        default:
+          v.px = view.width * (0.5 + 0.7 * unit(rng)), v.py = view.height * (0.5 + 0.7 * unit(rng));
+      }
+      v.sx = int32_t(std::nearbyint(v.px * ONE));
+      v.sy = int32_t(std::nearbyint(v.py * ONE));
+      const double w = 0.1 + 4.0 * std::fabs(unit(rng));
+      v.invW = 1.0 / w;
+      v.depth = 0.1 / w;
+      for (int m = 0; m < VARYING_COUNT; ++m) v.varyings[m] = float(unit(rng));
+    }
+    const TransformedVertex &a = tv[0], &b = tv[1], &c = tv[2];
+    const int64_t area = (int64_t(b.sx) - a.sx) * (int64_t(c.sy) - a.sy) - (int64_t(c.sx) - a.sx) * (int64_t(b.sy) - a.sy);
+    if (area == 0) continue;
+    TriangleRecord fromTransformed, fromClipped;
+    const SetupResult r1 = setupTransformedTriangle(a, b, c, area, view, fromTransformed);
+    SetupVertex sv[3];
+    for (int i = 0; i < 3; ++i) sv[i] = SetupVertex{tv[i].sx, tv[i].sy, tv[i].px, tv[i].py, tv[i].invW, tv[i].depth, tv[i].varyings};
+    int sign = 0;
+    const SetupResult r2 = setupTriangle(sv[0], sv[1], sv[2], 0, view, sign, fromClipped);
+    ASSERT_EQ(r1, r2);
+    const TransformedVertex* ordered[3] = {&a, area > 0 ? &b : &c, area > 0 ? &c : &b};
+    SCOPED_TRACE(testing::Message() << "trial " << trial);
+    if (r1 == SetupResult::NoSamples) {
+      TriangleRecord unused;
+      EXPECT_FALSE(expectRecord(ordered, view, unused));
+      continue;
+    }
+    ASSERT_EQ(r1, SetupResult::Ok);
+    EXPECT_TRUE(expectRecord(ordered, view, fromTransformed));
+    EXPECT_TRUE(expectRecord(ordered, view, fromClipped));
+    ++checked;
+  }
+  EXPECT_GT(checked, 5000);
+}
+
+}  // namespace
+}  // namespace rastertest
