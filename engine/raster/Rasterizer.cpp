@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <condition_variable>
 #include <mutex>
 #include <optional>
@@ -23,6 +24,10 @@
 #include "Transform.h"
 #include "cavern/raster/SamplePattern.h"
 #include "cavern/raster/VertexTransform.h"
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 namespace cavern::raster {
 
@@ -96,8 +101,13 @@ struct Segment {
 struct Chunk {
   std::vector<Segment> segments;
   std::vector<TriangleRecord> records;  // slots; [0, recordCount) hold this render's records
-  uint32_t recordCount = 0;
-  std::vector<uint32_t> pairTile, pairRecord;  // (tile, record) before sorting
+  // (size_t counts: the uint32_t stores of set-up and binning cannot alias them, so they stay in
+  // registers.)
+  size_t recordCount = 0;
+  // (tile, record) before sorting: [0, pairCount) of arrays kept at their size between renders
+  // (written by index, no push_back: capacity is checked once per record for all its tiles).
+  std::vector<uint32_t> pairTile, pairRecord;
+  size_t pairCount = 0;
   std::vector<uint32_t> tileStart;             // tileCount + 1 offsets into tileRecords
   std::vector<uint32_t> tileRecords;
   Stats stats;
@@ -302,18 +312,27 @@ void ViewWork::transform(uint32_t index) noexcept {
 
 namespace {
 
-// Tiles of a record's bounding box that one of its edges does not exclude entirely.
+// Tiles [tx0, tx1] x [ty0, ty1] of a record's bounding box (inside the viewport, non-negative:
+// unsigned division is a shift).
+struct TileRange {
+  int tx0, ty0, tx1, ty1;
+  explicit TileRange(const TriangleRecord& t) noexcept
+      : tx0(int(unsigned(t.bounds.x0) / TILE_SIZE)), ty0(int(unsigned(t.bounds.y0) / TILE_SIZE)),
+        tx1(int(unsigned(t.bounds.x1 - 1) / TILE_SIZE)), ty1(int(unsigned(t.bounds.y1 - 1) / TILE_SIZE)) {}
+  uint32_t count() const noexcept { return uint32_t(tx1 - tx0 + 1) * uint32_t(ty1 - ty0 + 1); }
+};
+
+// The tiles of a record's range that none of its edges excludes entirely (a range of one tile is
+// emitted without the test: the record has samples in its bounding box).
 template <class Emit>
-void binRecord(const TriangleRecord& t, const ViewConstants& view, int tilesX, Emit&& emit) {
-  // Bounds are inside the viewport (non-negative): unsigned division is a shift.
-  const int tx0 = int(unsigned(t.bounds.x0) / TILE_SIZE), tx1 = int(unsigned(t.bounds.x1 - 1) / TILE_SIZE);
-  const int ty0 = int(unsigned(t.bounds.y0) / TILE_SIZE), ty1 = int(unsigned(t.bounds.y1 - 1) / TILE_SIZE);
-  if (tx0 == tx1 && ty0 == ty1) {
-    emit(uint32_t(ty0 * tilesX + tx0));
+[[gnu::noinline]] void binRecord(const TriangleRecord& t, const TileRange& r, const ViewConstants& view, int tilesX,
+                                 Emit&& emit) {
+  if (r.tx0 == r.tx1 && r.ty0 == r.ty1) {
+    emit(uint32_t(r.ty0 * tilesX + r.tx0));
     return;
   }
-  for (int ty = ty0; ty <= ty1; ++ty)
-    for (int tx = tx0; tx <= tx1; ++tx) {
+  for (int ty = r.ty0; ty <= r.ty1; ++ty)
+    for (int tx = r.tx0; tx <= r.tx1; ++tx) {
       const int x0 = std::max(tx * TILE_SIZE, t.bounds.x0), x1 = std::min((tx + 1) * TILE_SIZE, t.bounds.x1) - 1;
       const int y0 = std::max(ty * TILE_SIZE, t.bounds.y0), y1 = std::min((ty + 1) * TILE_SIZE, t.bounds.y1) - 1;
       bool outside = false;
@@ -342,42 +361,129 @@ public:
 
   // Triangles [first, first + count) of the draw.
   void triangles(uint32_t first, uint32_t count) {
-    uint64_t outside = 0, degenerate = 0, backfacing = 0;
-    const uint32_t* idx = mDraw.indices + 3 * size_t(first);
-    const TransformedVertex* vertices = mVertices;
-    const bool singleSided = mSingleSided;
-    const int frontSign = mFrontSign;
-    for (uint32_t index = first; index < first + count; ++index, idx += 3) {
-      const TransformedVertex& a = vertices[idx[0]];
-      const TransformedVertex& b = vertices[idx[1]];
-      const TransformedVertex& c = vertices[idx[2]];
-      if (a.outcode & b.outcode & c.outcode & OUT_REJECT_MASK) {
-        ++outside;
-        continue;
-      }
-      const uint32_t clipPlanes = (a.outcode | b.outcode | c.outcode) & OUT_CLIP_MASK;
-      if (clipPlanes) {
-        clipped(index, idx, a, b, c, clipPlanes);
-        continue;
-      }
-      // Facing and zero area from the snapped positions first: back faces (half the triangles
-      // of a closed mesh) are dropped before anything else is gathered.
-      const int64_t area = (int64_t(b.sx) - a.sx) * (int64_t(c.sy) - a.sy) - (int64_t(c.sx) - a.sx) * (int64_t(b.sy) - a.sy);
-      if (area == 0) {
-        ++degenerate;
-        continue;
-      }
-      const int screenSign = area > 0 ? 1 : -1;
-      if (singleSided && screenSign != frontSign) {
-        ++backfacing;
-        continue;
-      }
-      unclipped(index, a, b, c, area, screenSign);
+    Rejected rejected;
+    uint32_t index = first;
+#if defined(__AVX2__)
+    // Gathers address a vertex by a 32-bit index times 80 bytes (scale 4 of index * 20).
+    if (mDraw.vertexCount <= uint32_t(INT32_MAX / (sizeof(TransformedVertex) / 4))) {
+      for (; index + 8 <= first + count; index += 8) eight(index, rejected);
     }
-    mStats.trianglesOutside += outside;
-    mStats.trianglesDegenerate += degenerate;
-    mStats.trianglesBackfacing += backfacing;
+#endif
+    const uint32_t* idx = mDraw.indices + 3 * size_t(index);
+    for (; index < first + count; ++index, idx += 3) one(index, idx, rejected);
+    mStats.trianglesOutside += rejected.outside;
+    mStats.trianglesDegenerate += rejected.degenerate;
+    mStats.trianglesBackfacing += rejected.backfacing;
   }
+
+private:
+  struct Rejected {
+    uint64_t outside = 0, degenerate = 0, backfacing = 0;
+  };
+
+  // Triangle `index` (its indices at idx): the cheap rejections, then set-up of the survivor.
+  [[gnu::always_inline]] void one(uint32_t index, const uint32_t* idx, Rejected& rejected) {
+    const TransformedVertex& a = mVertices[idx[0]];
+    const TransformedVertex& b = mVertices[idx[1]];
+    const TransformedVertex& c = mVertices[idx[2]];
+    if (a.outcode & b.outcode & c.outcode & OUT_REJECT_MASK) {
+      ++rejected.outside;
+      return;
+    }
+    const uint32_t clipPlanes = (a.outcode | b.outcode | c.outcode) & OUT_CLIP_MASK;
+    if (clipPlanes) {
+      clipped(index, idx, a, b, c, clipPlanes);
+      return;
+    }
+    // Facing and zero area from the snapped positions first: back faces (half the triangles
+    // of a closed mesh) are dropped before anything else is gathered.
+    const int64_t area = (int64_t(b.sx) - a.sx) * (int64_t(c.sy) - a.sy) - (int64_t(c.sx) - a.sx) * (int64_t(b.sy) - a.sy);
+    if (area == 0) {
+      ++rejected.degenerate;
+      return;
+    }
+    const int screenSign = area > 0 ? 1 : -1;
+    if (mSingleSided && screenSign != mFrontSign) {
+      ++rejected.backfacing;
+      return;
+    }
+    unclipped(index, a, b, c, area, screenSign);
+  }
+
+#if defined(__AVX2__)
+  // Triangles [index, index + 8): the rejections of one() in the lanes of 32-bit vectors (the
+  // vertices' outcodes and snapped positions gathered, the areas as exact 64-bit products of
+  // 32-bit differences), then the survivors one by one in triangle order, as one() would.
+  void eight(uint32_t index, Rejected& rejected) {
+    const uint32_t* idx = mDraw.indices + 3 * size_t(index);
+    // The 24 indices in three loads: vertex a's eight (idx[3 j]) lie in disjoint lanes of the
+    // three, as do b's and c's: two blends gather them, one permute puts them in order.
+    const __m256i l0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx));
+    const __m256i l1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + 8));
+    const __m256i l2 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + 16));
+    const __m256i ia = _mm256_permutevar8x32_epi32(_mm256_blend_epi32(_mm256_blend_epi32(l0, l1, 0x92), l2, 0x24),
+                                                   _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5));
+    const __m256i ib = _mm256_permutevar8x32_epi32(_mm256_blend_epi32(_mm256_blend_epi32(l0, l1, 0x24), l2, 0x49),
+                                                   _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6));
+    const __m256i ic = _mm256_permutevar8x32_epi32(_mm256_blend_epi32(_mm256_blend_epi32(l0, l1, 0x49), l2, 0x92),
+                                                   _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));
+    static_assert(sizeof(TransformedVertex) % 4 == 0 && offsetof(TransformedVertex, outcode) == 0 &&
+                  offsetof(TransformedVertex, sx) == 4 && offsetof(TransformedVertex, sy) == 8);
+    const __m256i stride = _mm256_set1_epi32(int32_t(sizeof(TransformedVertex) / 4));
+    const __m256i oa = _mm256_mullo_epi32(ia, stride), ob = _mm256_mullo_epi32(ib, stride), oc = _mm256_mullo_epi32(ic, stride);
+    const int* const base = reinterpret_cast<const int*>(mVertices);
+    const __m256i codeA = _mm256_i32gather_epi32(base, oa, 4), codeB = _mm256_i32gather_epi32(base, ob, 4),
+                  codeC = _mm256_i32gather_epi32(base, oc, 4);
+    const __m256i ax = _mm256_i32gather_epi32(base + 1, oa, 4), ay = _mm256_i32gather_epi32(base + 2, oa, 4);
+    const __m256i bx = _mm256_i32gather_epi32(base + 1, ob, 4), by = _mm256_i32gather_epi32(base + 2, ob, 4);
+    const __m256i cx = _mm256_i32gather_epi32(base + 1, oc, 4), cy = _mm256_i32gather_epi32(base + 2, oc, 4);
+    const __m256i zero = _mm256_setzero_si256();
+    const auto bitsOf = [](__m256i mask) { return uint32_t(_mm256_movemask_ps(_mm256_castsi256_ps(mask))); };
+    const uint32_t reject = ~bitsOf(_mm256_cmpeq_epi32(
+        _mm256_and_si256(_mm256_and_si256(codeA, codeB), _mm256_and_si256(codeC, _mm256_set1_epi32(int32_t(OUT_REJECT_MASK)))),
+        zero)) & 0xFFu;
+    const uint32_t clip = ~bitsOf(_mm256_cmpeq_epi32(
+        _mm256_and_si256(_mm256_or_si256(_mm256_or_si256(codeA, codeB), codeC), _mm256_set1_epi32(int32_t(OUT_CLIP_MASK))),
+        zero)) & 0xFFu;
+    // Snapped coordinates are within 2^25: the differences fit in 32 bits, the products in 64.
+    // Even triangles in the low halves of the 64-bit lanes, odd ones (shifted down) in the high.
+    const __m256i dxb = _mm256_sub_epi32(bx, ax), dyc = _mm256_sub_epi32(cy, ay);
+    const __m256i dxc = _mm256_sub_epi32(cx, ax), dyb = _mm256_sub_epi32(by, ay);
+    alignas(32) int64_t area[2][4];  // [odd][j / 2]
+    const __m256i areaEven = _mm256_sub_epi64(_mm256_mul_epi32(dxb, dyc), _mm256_mul_epi32(dxc, dyb));
+    const __m256i areaOdd = _mm256_sub_epi64(_mm256_mul_epi32(_mm256_srli_epi64(dxb, 32), _mm256_srli_epi64(dyc, 32)),
+                                             _mm256_mul_epi32(_mm256_srli_epi64(dxc, 32), _mm256_srli_epi64(dyb, 32)));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(area[0]), areaEven);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(area[1]), areaOdd);
+    // 64-bit masks of lane pairs: the even triangle's in the low half, the odd one's in the high.
+    const uint32_t flat = bitsOf(_mm256_blend_epi32(_mm256_cmpeq_epi64(areaEven, zero), _mm256_cmpeq_epi64(areaOdd, zero), 0xAA));
+    const uint32_t positive = bitsOf(_mm256_blend_epi32(_mm256_cmpgt_epi64(areaEven, zero), _mm256_cmpgt_epi64(areaOdd, zero), 0xAA));
+    const uint32_t unclippedLive = ~reject & ~clip & 0xFFu;
+    const uint32_t degenerate = unclippedLive & flat;
+    const uint32_t front = mFrontSign > 0 ? positive : ~positive;
+    const uint32_t back = mSingleSided ? unclippedLive & ~flat & ~front : 0u;
+    rejected.outside += uint32_t(__builtin_popcount(reject));
+    rejected.degenerate += uint32_t(__builtin_popcount(degenerate));
+    rejected.backfacing += uint32_t(__builtin_popcount(back));
+    const uint32_t clipLive = clip & ~reject;
+    alignas(32) uint32_t offset[3][8];  // of a, b, c, in 4-byte units
+    _mm256_store_si256(reinterpret_cast<__m256i*>(offset[0]), oa);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(offset[1]), ob);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(offset[2]), oc);
+    for (uint32_t work = (unclippedLive & ~degenerate & ~back) | clipLive; work != 0; work &= work - 1) {
+      const uint32_t j = uint32_t(__builtin_ctz(work));
+      const TransformedVertex& a = *reinterpret_cast<const TransformedVertex*>(base + offset[0][j]);
+      const TransformedVertex& b = *reinterpret_cast<const TransformedVertex*>(base + offset[1][j]);
+      const TransformedVertex& c = *reinterpret_cast<const TransformedVertex*>(base + offset[2][j]);
+      if (clipLive >> j & 1u) [[unlikely]] {
+        clipped(index + j, idx + 3 * j, a, b, c, (a.outcode | b.outcode | c.outcode) & OUT_CLIP_MASK);
+      } else {
+        const int64_t triangleArea = area[j & 1u][j >> 1];
+        unclipped(index + j, a, b, c, triangleArea, triangleArea > 0 ? 1 : -1);
+      }
+    }
+  }
+#endif
 
 private:
   // Facing and area accepted; the record is kept when some sample is in its bounding box.
@@ -474,7 +580,8 @@ private:
     return mChunk.records[mChunk.recordCount];
   }
 
-  void finishRecord(TriangleRecord& t, uint32_t primitiveId, bool backFacing) noexcept {
+  // Not noexcept: growing the pair arrays may throw (ViewWork::setup drops the chunk then).
+  void finishRecord(TriangleRecord& t, uint32_t primitiveId, bool backFacing) {
     t.primitiveId = primitiveId;
     t.draw = mDrawIndex;
     t.backFacing = backFacing;
@@ -482,14 +589,45 @@ private:
       lightTriangle(mState, t);
     else
       t.colour[0] = t.colour[1] = t.colour[2] = Vec4f(0.0f);  // unread; not left from an earlier record
-    // Binned while the record is in the cache: (tile, record) pairs in record order, counted per tile.
-    const uint32_t record = mChunk.recordCount;
-    binRecord(t, mView, mTilesX, [&](uint32_t tile) {
-      mChunk.pairTile.push_back(tile);
-      mChunk.pairRecord.push_back(record);
-      ++mChunk.tileStart[tile + 1];
+    // Binned while the record is in the cache: (tile, record) pairs in record order, counted per
+    // tile. Most records lie in one tile (its corners' pixel coordinates agree above the tile bits).
+    Chunk& c = mChunk;
+    const uint32_t x0 = uint32_t(t.bounds.x0), y0 = uint32_t(t.bounds.y0);
+    const uint32_t x1 = uint32_t(t.bounds.x1 - 1), y1 = uint32_t(t.bounds.y1 - 1);
+    const size_t pair = c.pairCount;
+    if (((x0 ^ x1) | (y0 ^ y1)) < uint32_t(TILE_SIZE) && pair < c.pairTile.size()) [[likely]] {
+      const uint32_t tile = y0 / TILE_SIZE * uint32_t(mTilesX) + x0 / TILE_SIZE;
+      c.pairTile[pair] = tile;
+      c.pairRecord[pair] = uint32_t(c.recordCount);
+      c.pairCount = pair + 1;
+      ++c.recordCount;
+      ++c.tileStart[tile + 1];
+      return;
+    }
+    binTiles(t);
+  }
+
+  // finishRecord's binning for a record over several tiles (or when the pair arrays are full).
+  [[gnu::noinline]] void binTiles(const TriangleRecord& t) {
+    Chunk& c = mChunk;
+    const TileRange range(t);
+    const uint32_t most = range.count();
+    if (c.pairCount + most > c.pairTile.size()) growPairs(most);
+    const uint32_t record = uint32_t(c.recordCount++);
+    uint32_t* const counts = c.tileStart.data() + 1;
+    binRecord(t, range, mView, mTilesX, [&](uint32_t tile) {
+      c.pairTile[c.pairCount] = tile;
+      c.pairRecord[c.pairCount] = record;
+      ++c.pairCount;
+      ++counts[tile];
     });
-    ++mChunk.recordCount;
+  }
+
+  // Room for `more` pairs past pairCount (doubling, so a chunk grows its arrays a few times at most).
+  [[gnu::noinline]] void growPairs(uint32_t more) {
+    const size_t size = std::max<size_t>({2 * mChunk.pairTile.size(), size_t(mChunk.pairCount) + more, 2 * size_t(CHUNK_TRIANGLES)});
+    mChunk.pairTile.resize(size);
+    mChunk.pairRecord.resize(size);
   }
 
   Vec3f faceNormal(const TransformedVertex& a, const TransformedVertex& b, const TransformedVertex& c) const noexcept {
@@ -540,8 +678,7 @@ void ViewWork::setup(uint32_t index) noexcept {
   Chunk& c = chunks[index];
   c.stats = Stats{};
   c.recordCount = 0;
-  c.pairTile.clear();
-  c.pairRecord.clear();
+  c.pairCount = 0;
   const size_t tileCount = size_t(tilesX) * size_t(tilesY);
   try {
     // Room for a chunk's usual records up front: growing by doubling would copy the slots (and
@@ -555,11 +692,14 @@ void ViewWork::setup(uint32_t index) noexcept {
       ts.triangles(s.first, s.count);
     }
     for (size_t t = 0; t < tileCount; ++t) c.tileStart[t + 1] += c.tileStart[t];
-    c.tileRecords.resize(c.pairTile.size());
-    std::vector<uint32_t>& cursor = c.pairTile;  // reused: becomes the write cursor per pair
+    c.tileRecords.resize(c.pairCount);
     thread_local std::vector<uint32_t> fill;
     fill.assign(c.tileStart.begin(), c.tileStart.end() - 1);
-    for (size_t p = 0; p < cursor.size(); ++p) c.tileRecords[fill[cursor[p]]++] = c.pairRecord[p];
+    uint32_t* const cursor = fill.data();
+    uint32_t* const sorted = c.tileRecords.data();
+    const uint32_t* const pairTile = c.pairTile.data();
+    const uint32_t* const pairRecord = c.pairRecord.data();
+    for (size_t p = 0; p < c.pairCount; ++p) sorted[cursor[pairTile[p]]++] = pairRecord[p];
   } catch (...) {
     // Out of memory while binning: this chunk draws nothing (counted as degenerate).
     c.stats.trianglesDegenerate += c.recordCount;
