@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
-#if defined(__AVX2__)
+#if defined(__AVX__)
 #include <immintrin.h>
 #endif
 
@@ -98,6 +98,26 @@ vd4 screenOf(const SetupVertex& v) noexcept {
 const float* varyingsOf(const TransformedVertex& v) noexcept { return v.varyings; }
 const float* varyingsOf(const SetupVertex& v) noexcept { return v.varyings; }
 
+// Whether lanes 0 and 1 of a mask (all ones or zero per lane) are set.
+bool lowLanesSet(vi4 mask) noexcept {
+#if defined(__SSE__)
+  return (__builtin_ia32_movmskps((__attribute__((vector_size(16))) float)mask) & 3) == 3;
+#else
+  return mask[0] && mask[1];
+#endif
+}
+
+// One vertex's VARYING_COUNT floats into the record (one 32-byte load and store with AVX; the
+// record's rows are 32-byte aligned, the vertex's are not).
+void copyVaryings(float* to, const float* from) noexcept {
+  static_assert(VARYING_COUNT == 8 && offsetof(TriangleRecord, varyings) % 32 == 0 && sizeof(TriangleRecord::varyings[0]) == 32);
+#if defined(__AVX__)
+  _mm256_store_ps(to, _mm256_loadu_ps(from));
+#else
+  std::memcpy(to, from, VARYING_COUNT * sizeof(float));
+#endif
+}
+
 // Stores a vector's bytes at `offset` into the record. The edge arrays (3 lanes used) are written
 // with whole-vector stores, in field order: each store's spare lane lands in the next field,
 // which the next store (or a later field's) overwrites.
@@ -131,25 +151,26 @@ template <class V>
   const vi4 m = __builtin_shufflevector(lo, -hi, 0, 1, 6, 7);
   const int32_t reach = view.sampleReach, half = int32_t(HALF);
   const vi4 s = (vi4{half + reach, half + reach, reach - half, reach - half} - m) >> SUBPIXEL_BITS;
-  const vi4 box = vmin(vmax(s * vi4{-1, -1, 1, 1} + vi4{0, 0, 1, 1}, vi4{0, 0, 0, 0}),
+  // (-s0, -s1, s2 + 1, s3 + 1) as (~s0 + 1, ~s1 + 1, s2 + 1, s3 + 1).
+  const vi4 box = vmin(vmax((s ^ vi4{-1, -1, 0, 0}) + 1, vi4{0, 0, 0, 0}),
                        vi4{view.width, view.height, view.width, view.height});
   static_assert(sizeof(PixelRect) == sizeof(vi4) && offsetof(TriangleRecord, bounds) == 0 &&
                 offsetof(TriangleRecord, originY) == offsetof(TriangleRecord, originX) + 4);
   storeAt(t, 0, box);  // bounds (x0, y0, x1, y1)
-  if (box[0] >= box[2] || box[1] >= box[3]) return SetupResult::NoSamples;
+  if (!lowLanesSet(__builtin_shufflevector(box, box, 2, 3, 2, 3) > box)) return SetupResult::NoSamples;  // x0 < x1, y0 < y1
   const int32_t originX = box[0], originY = box[1];
   storeAt(t, offsetof(TriangleRecord, originX), __builtin_shufflevector(box, box, 0, 1));
-  const vi4 extent = hi - lo;  // maxX - minX, maxY - minY
-  t.small = extent[0] <= SMALL_TRIANGLE_PX * SUBPIXEL_ONE && extent[1] <= SMALL_TRIANGLE_PX * SUBPIXEL_ONE;
+  // maxX - minX and maxY - minY within SMALL_TRIANGLE_PX.
+  t.small = lowLanesSet(hi - lo <= int32_t(SMALL_TRIANGLE_PX * SUBPIXEL_ONE));
 
   // Edge k from vertex k to k + 1: lanes k = 0, 1, 2 (lane 3 repeats lane 0). Differences and
   // offsets from the origin fit in 32 bits (2^26); their products are exact 64-bit ones.
   const vi4 xy01 = __builtin_shufflevector(p0, p1, 0, 4, 1, 5);  // x0 x1 y0 y1
   const vi4 X = __builtin_shufflevector(xy01, p2, 0, 1, 4, 0), Y = __builtin_shufflevector(xy01, p2, 2, 3, 5, 2);
   const vi4 dX = __builtin_shufflevector(X, X, 1, 2, 0, 1) - X, dY = __builtin_shufflevector(Y, Y, 1, 2, 0, 1) - Y;
-  const int32_t originSx = int32_t(ONE) * originX + half, originSy = int32_t(ONE) * originY + half;
-  const vi4 toOriginX = vi4{originSx, originSx, originSx, originSx} - X;
-  const vi4 toOriginY = vi4{originSy, originSy, originSy, originSy} - Y;
+  const vi4 originS = (box << SUBPIXEL_BITS) + half;  // the origin pixel centre, sub-pixels (lanes 0, 1)
+  const vi4 toOriginX = __builtin_shufflevector(originS, originS, 0, 0, 0, 0) - X;
+  const vi4 toOriginY = __builtin_shufflevector(originS, originS, 1, 1, 1, 1) - Y;
   // Top-left rule in pixel coordinates (y down) with a positive area: a left edge goes up
   // (dy < 0), a top edge is horizontal going right. Other edges exclude samples on them
   // (E - 1; topLeft lanes are all ones, -1, so E - 1 - topLeft is E there).
@@ -223,7 +244,7 @@ template <class V>
   }
   t.depthMin = depthMin;
   t.depthMax = depthMax;
-  for (int k = 0; k < 3; ++k) std::memcpy(t.varyings[k], varyingsOf(*v[k]), sizeof t.varyings[k]);
+  for (int k = 0; k < 3; ++k) copyVaryings(t.varyings[k], varyingsOf(*v[k]));
   return SetupResult::Ok;
 }
 
