@@ -609,24 +609,18 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
       const float zRow = float(zX + t.depth[2] * double(y - t.originY));
       const vf8 z = simd::vmin(simd::vmax(splat(zRow) + zStep + depthOffset, zMin), zMax);
       // Two rows of four: gather the halves, test, write them back.
+      // (Without a second row, lanes 4-7 read +inf depths: they never pass, and are not stored.)
+      static constexpr float NO_ROW[4] = {INFINITY, INFINITY, INFINITY, INFINITY};
       float* d0 = depth + li;
       float* d1 = second ? d0 + TILE_SIZE : nullptr;
-      vf8 stored = splat(INFINITY);
-      std::memcpy(&stored, d0, 16);
-      if (d1) std::memcpy(reinterpret_cast<float*>(&stored) + 4, d1, 16);
+      const vf8 stored = simd::joinHalves(d0, d1 ? d1 : NO_ROW);
       const vi8 pass = cov & (z > stored);
       const uint32_t passBits = simd::bits(pass);
       if (!passBits) continue;
-      const vf8 newDepth = simd::select(pass, z, stored);
-      std::memcpy(d0, &newDepth, 16);
-      if (d1) std::memcpy(d1, reinterpret_cast<const float*>(&newDepth) + 4, 16);
+      simd::splitHalves(simd::select(pass, z, stored), d0, d1);
       uint32_t* v0 = vis + li;
-      vu8 v = vu8{0, 0, 0, 0, 0, 0, 0, 0};
-      std::memcpy(&v, v0, 16);
-      if (d1) std::memcpy(reinterpret_cast<uint32_t*>(&v) + 4, v0 + TILE_SIZE, 16);
-      v = simd::selectu(pass, visValue, v);
-      std::memcpy(v0, &v, 16);
-      if (d1) std::memcpy(v0 + TILE_SIZE, reinterpret_cast<const uint32_t*>(&v) + 4, 16);
+      uint32_t* v1 = d1 ? v0 + TILE_SIZE : nullptr;
+      simd::splitHalves(simd::selectu(pass, visValue, simd::joinHalves(v0, v1 ? v1 : v0)), v0, v1);
       fragments += uint64_t(std::popcount(passBits));
     }
     tile.fragments += fragments;

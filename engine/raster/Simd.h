@@ -9,6 +9,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
 
 namespace cavern::raster::simd {
 
@@ -48,6 +51,50 @@ inline vu8 loadu(const uint32_t* p) noexcept {
 }
 inline void store(float* p, vf8 v) noexcept { std::memcpy(p, &v, sizeof v); }
 inline void storeu(uint32_t* p, vu8 v) noexcept { std::memcpy(p, &v, sizeof v); }
+
+// Lanes 0-3 from lo[0..3] and 4-7 from hi[0..3], and back: one insert / extract (assembling the
+// vector in memory from two 16-byte stores and reading it back whole would stall on store
+// forwarding).
+inline vf8 joinHalves(const float* lo, const float* hi) noexcept {
+#if defined(__AVX__)
+  return (vf8)_mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(lo)), _mm_loadu_ps(hi), 1);
+#else
+  vf8 v;
+  std::memcpy(&v, lo, 16);
+  std::memcpy(reinterpret_cast<char*>(&v) + 16, hi, 16);
+  return v;
+#endif
+}
+inline vu8 joinHalves(const uint32_t* lo, const uint32_t* hi) noexcept {
+#if defined(__AVX__)
+  return (vu8)_mm256_insertf128_si256(_mm256_castsi128_si256(_mm_loadu_si128(reinterpret_cast<const __m128i*>(lo))),
+                                      _mm_loadu_si128(reinterpret_cast<const __m128i*>(hi)), 1);
+#else
+  vu8 v;
+  std::memcpy(&v, lo, 16);
+  std::memcpy(reinterpret_cast<char*>(&v) + 16, hi, 16);
+  return v;
+#endif
+}
+// Stores lanes 0-3 at lo and, when hi is not null, lanes 4-7 at hi.
+inline void splitHalves(vf8 v, float* lo, float* hi) noexcept {
+#if defined(__AVX__)
+  _mm_storeu_ps(lo, _mm256_castps256_ps128((__m256)v));
+  if (hi) _mm_storeu_ps(hi, _mm256_extractf128_ps((__m256)v, 1));
+#else
+  std::memcpy(lo, &v, 16);
+  if (hi) std::memcpy(hi, reinterpret_cast<const char*>(&v) + 16, 16);
+#endif
+}
+inline void splitHalves(vu8 v, uint32_t* lo, uint32_t* hi) noexcept {
+#if defined(__AVX__)
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(lo), _mm256_castsi256_si128((__m256i)v));
+  if (hi) _mm_storeu_si128(reinterpret_cast<__m128i*>(hi), _mm256_extractf128_si256((__m256i)v, 1));
+#else
+  std::memcpy(lo, &v, 16);
+  if (hi) std::memcpy(hi, reinterpret_cast<const char*>(&v) + 16, 16);
+#endif
+}
 
 // Masks are all-ones (-1) or zero per lane.
 inline vf8 select(vi8 mask, vf8 a, vf8 b) noexcept { return mask ? a : b; }
