@@ -315,13 +315,12 @@ void shadeRecord(const TriangleRecord& t, const TileContext& tile, const Triangl
   }
   f[F_FLIP] = t.backFacing ? -1.0f : 1.0f;
   f[F_ID] = std::bit_cast<float>(t.primitiveId);
+  // Copied as bytes: position and normal, uv and colour are contiguous in both layouts.
+  static_assert(varyingField(1, 0) == varyingField(0, 0) + 6 && varyingField(0, VARYING_UV + 1) == varyingField(0, VARYING_UV) + 1);
   for (int k = 0; k < 3; ++k) {
-    if (c.geometry)
-      for (int m = VARYING_EYE_POSITION; m < VARYING_EYE_NORMAL + 3; ++m) f[varyingField(k, m)] = t.varyings[k][m];
-    if (c.uv)
-      for (int m = VARYING_UV; m < VARYING_UV + 2; ++m) f[varyingField(k, m)] = t.varyings[k][m];
-    if (c.colours && (k == 0 || !c.flatColour))
-      for (int i = 0; i < 4; ++i) f[F_COLOUR + 4 * k + i] = t.colour[k][i];
+    if (c.geometry) std::memcpy(f + varyingField(k, VARYING_EYE_POSITION), &t.varyings[k][VARYING_EYE_POSITION], 6 * sizeof(float));
+    if (c.uv) std::memcpy(f + varyingField(k, VARYING_UV), &t.varyings[k][VARYING_UV], 2 * sizeof(float));
+    if (c.colours && (k == 0 || !c.flatColour)) std::memcpy(f + F_COLOUR + 4 * k, &t.colour[k], 4 * sizeof(float));
   }
   if (c.textured) {
     float* g = f + F_TEXTURE;
@@ -547,18 +546,24 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
     for (int k = 0; k < 3; ++k)
       sampleOffset[k] = t.edgeSubA[k] * view.sampleSubX[0] + t.edgeSubB[k] * view.sampleSubY[0];
   const float depthDx = float(t.depth[1]);
-  const vf8 depthOffset = splat(float(t.depth[1] * view.sampleX[0] + t.depth[2] * view.sampleY[0]));
+  // At the pixel centre (one sample, no offset) the offset is +-0, which the clamp to
+  // [depthMin, depthMax] (> 0) makes no difference to: no double arithmetic for it.
+  const vf8 depthOffset =
+      view.sampleReach != 0 ? splat(float(t.depth[1] * view.sampleX[0] + t.depth[2] * view.sampleY[0])) : splat(0.0f);
   const vf8 laneF = simd::laneIndex();
   const vi8 laneI = simd::laneIndexi();
   const vf8 zLane = laneF * splat(depthDx);
   const vf8 zMin = splat(t.depthMin), zMax = splat(t.depthMax);
   const vu8 visValue = vu8{0, 0, 0, 0, 0, 0, 0, 0} + visIndex;
-  // Lane j's edge offset j * A_k in 32 bits (wrapping arithmetic: only used where it fits).
+  // Lane j's edge offset j * A_k in 32 bits (wrapping arithmetic: only used where it fits), and
+  // the row step: made by the paths eight lanes wide (the four-wide path steps two rows).
   vi8 laneA[3], rowB[3];
-  for (int k = 0; k < 3; ++k) {
-    laneA[k] = (vi8)((vu8)laneI * uint32_t(t.edgeA[k]));
-    rowB[k] = splati(int32_t(t.edgeB[k]));
-  }
+  auto laneSteps = [&] {
+    for (int k = 0; k < 3; ++k) {
+      laneA[k] = (vi8)((vu8)laneI * uint32_t(t.edgeA[k]));
+      rowB[k] = splati(int32_t(t.edgeB[k]));
+    }
+  };
   uint64_t fragments = 0;
   // Depth test of the covered lanes of one row at tile-local index li; returns the passing lanes.
   // whole: every lane covered (a trivially accepted full block), where all eight usually pass
@@ -626,6 +631,7 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
     tile.fragments += fragments;
     return uint32_t(fragments);
   }
+  laneSteps();
   if (t.small && r.x1 - r.x0 <= simd::LANES) {
     // At most eight pixels wide (most of a detailed model): one lane run per row across its box.
     vi8 ev[3];
