@@ -107,6 +107,15 @@ bool lowLanesSet(vi4 mask) noexcept {
 #endif
 }
 
+// Whether some 64-bit lane is negative.
+bool anyNegative(vl4 e) noexcept {
+#if defined(__AVX__)
+  return _mm256_movemask_pd(_mm256_castsi256_pd((__m256i)e)) != 0;
+#else
+  return (e[0] | e[1] | e[2] | e[3]) < 0;
+#endif
+}
+
 // One vertex's VARYING_COUNT floats into the record (one 32-byte load and store with AVX; the
 // record's rows are 32-byte aligned, the vertex's are not).
 void copyVaryings(float* to, const float* from) noexcept {
@@ -177,9 +186,19 @@ template <class V>
   const vi4 topLeft = (dY < 0) | ((dY == 0) & (dX > 0));
   const vl4 dXl = widen(dX), dYl = widen(dY);
   const vl4 edgeC = mulLow32(dXl, widen(toOriginY)) - mulLow32(dYl, widen(toOriginX)) - 1 - widen(topLeft);
+  const vl4 edgeA = -(dYl << SUBPIXEL_BITS), edgeB = dXl << SUBPIXEL_BITS;  // -dy * ONE, dx * ONE
+  // A box of at most 2 x 2 pixels whose samples are the pixel centres (most triangles of a dense
+  // mesh): the exact coverage test of its pixels, E_k >= 0 for all k (lane 3 repeats edge 0).
+  // Many such triangles cover no centre and draw nothing: dropped before planes and binning.
+  if (reach == 0 && box[2] - box[0] <= 2 && box[3] - box[1] <= 2) {
+    const bool wide = box[2] - box[0] == 2, tall = box[3] - box[1] == 2;
+    const vl4 e10 = edgeC + edgeA, e01 = edgeC + edgeB, e11 = e10 + edgeB;
+    if (anyNegative(edgeC) & (!wide | anyNegative(e10)) & (!tall | anyNegative(e01)) & (!(wide & tall) | anyNegative(e11)))
+      return SetupResult::NoSamples;
+  }
   storeAt(t, offsetof(TriangleRecord, edgeC), edgeC);
-  storeAt(t, offsetof(TriangleRecord, edgeA), -(dYl << SUBPIXEL_BITS));  // -dy * ONE
-  storeAt(t, offsetof(TriangleRecord, edgeB), dXl << SUBPIXEL_BITS);     // dx * ONE
+  storeAt(t, offsetof(TriangleRecord, edgeA), edgeA);
+  storeAt(t, offsetof(TriangleRecord, edgeB), edgeB);
   storeAt(t, offsetof(TriangleRecord, edgeSubA), -dY);
   storeAt(t, offsetof(TriangleRecord, edgeSubB), dX);
   static_assert(offsetof(TriangleRecord, edgeA) == offsetof(TriangleRecord, edgeC) + 24 &&

@@ -60,7 +60,8 @@ enum class SetupResult : uint8_t {
   Ok,
   Degenerate,   // zero snapped area, w <= 0 or coordinates out of range
   WrongFacing,  // snapped area has the opposite sign to requiredSign
-  NoSamples,    // covers no sample position of the viewport's bounding box
+  NoSamples,    // covers no sample position: none in its bounding box within the viewport, or
+                // (a box of at most 2 x 2 pixels, one sample at each centre) none inside
 };
 
 // Makes a SetupVertex from a clipped vertex (double clip coordinates); false when w <= 0 or the
