@@ -357,7 +357,10 @@ public:
       : mView(view), mTilesX(tilesX), mDraw(draw), mState(state), mDrawIndex(drawIndex), mVertices(vertices), mChunk(chunk),
         mStats(chunk.stats), mCoverage(view.mode == ShadingMode::CoverageCount),
         mSingleSided(!mCoverage && !draw.material.doubleSided), mFrontSign(frontScreenSign(draw.mirrored)),
-        mPerTriangleLight(!mCoverage && state.shading != ShadingModel::Phong) {}
+        mPerTriangleLight(!mCoverage && state.shading != ShadingModel::Phong), mFlatNormals(state.flatNormals),
+        mFirstPrimitiveId(draw.firstPrimitiveId) {
+    takeCursor();
+  }
 
   // Triangles [first, first + count) of the draw.
   void triangles(uint32_t first, uint32_t count) {
@@ -371,6 +374,7 @@ public:
 #endif
     const uint32_t* idx = mDraw.indices + 3 * size_t(index);
     for (; index < first + count; ++index, idx += 3) one(index, idx, rejected);
+    putCursor();
     mStats.trianglesOutside += rejected.outside;
     mStats.trianglesDegenerate += rejected.degenerate;
     mStats.trianglesBackfacing += rejected.backfacing;
@@ -449,12 +453,9 @@ private:
     // Even triangles in the low halves of the 64-bit lanes, odd ones (shifted down) in the high.
     const __m256i dxb = _mm256_sub_epi32(bx, ax), dyc = _mm256_sub_epi32(cy, ay);
     const __m256i dxc = _mm256_sub_epi32(cx, ax), dyb = _mm256_sub_epi32(by, ay);
-    alignas(32) int64_t area[2][4];  // [odd][j / 2]
     const __m256i areaEven = _mm256_sub_epi64(_mm256_mul_epi32(dxb, dyc), _mm256_mul_epi32(dxc, dyb));
     const __m256i areaOdd = _mm256_sub_epi64(_mm256_mul_epi32(_mm256_srli_epi64(dxb, 32), _mm256_srli_epi64(dyc, 32)),
                                              _mm256_mul_epi32(_mm256_srli_epi64(dxc, 32), _mm256_srli_epi64(dyb, 32)));
-    _mm256_store_si256(reinterpret_cast<__m256i*>(area[0]), areaEven);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(area[1]), areaOdd);
     // 64-bit masks of lane pairs: the even triangle's in the low half, the odd one's in the high.
     const uint32_t flat = bitsOf(_mm256_blend_epi32(_mm256_cmpeq_epi64(areaEven, zero), _mm256_cmpeq_epi64(areaOdd, zero), 0xAA));
     const uint32_t positive = bitsOf(_mm256_blend_epi32(_mm256_cmpgt_epi64(areaEven, zero), _mm256_cmpgt_epi64(areaOdd, zero), 0xAA));
@@ -478,8 +479,8 @@ private:
       if (clipLive >> j & 1u) [[unlikely]] {
         clipped(index + j, idx + 3 * j, a, b, c, (a.outcode | b.outcode | c.outcode) & OUT_CLIP_MASK);
       } else {
-        const int64_t triangleArea = area[j & 1u][j >> 1];
-        unclipped(index + j, a, b, c, triangleArea, triangleArea > 0 ? 1 : -1);
+        const int screenSign = positive >> j & 1u ? 1 : -1;
+        unclipped(index + j, a, b, c, screenSign, screenSign);  // the sign stands for the area
       }
     }
   }
@@ -491,7 +492,7 @@ private:
                  int64_t area, int screenSign) {
     TriangleRecord& t = slot();
     SetupResult r;
-    if (mState.flatNormals) {
+    if (mFlatNormals) [[unlikely]] {
       // The varyings as transformed, but for the face normal.
       const TransformedVertex* in[3] = {&a, &b, &c};
       float va[3][VARYING_COUNT];
@@ -507,7 +508,7 @@ private:
       r = setupTransformedTriangle(a, b, c, area, mView, t);
     }
     if (r != SetupResult::Ok) return;  // NoSamples
-    finishRecord(t, mDraw.firstPrimitiveId + index, screenSign != mFrontSign);
+    finishRecord(t, mFirstPrimitiveId + index, screenSign != mFrontSign);
     ++mStats.trianglesRasterized;
   }
 
@@ -574,10 +575,35 @@ private:
       ++mStats.trianglesDegenerate;
   }
 
+  // The chunk's record slots and (tile, record) pairs, written through raw pointers and counts
+  // kept here (pointers and size_t: the uint32_t and int stores of set-up and binning cannot
+  // alias them, so they stay in registers); put back into the chunk before anything that may
+  // throw and at the end.
+  void takeCursor() noexcept {
+    Chunk& c = mChunk;
+    mRecords = c.records.data();
+    mRecordSlots = c.records.size();
+    mRecordCount = c.recordCount;
+    mPairTile = c.pairTile.data();
+    mPairRecord = c.pairRecord.data();
+    mPairSlots = c.pairTile.size();
+    mPairCount = c.pairCount;
+    mTileCounts = c.tileStart.data() + 1;
+  }
+  void putCursor() noexcept {
+    mChunk.recordCount = mRecordCount;
+    mChunk.pairCount = mPairCount;
+  }
+
   // The next record slot (kept only by finishRecord).
   TriangleRecord& slot() {
-    if (mChunk.recordCount == mChunk.records.size()) mChunk.records.emplace_back();
-    return mChunk.records[mChunk.recordCount];
+    if (mRecordCount == mRecordSlots) [[unlikely]] addSlot();
+    return mRecords[mRecordCount];
+  }
+  [[gnu::noinline]] void addSlot() {
+    putCursor();
+    mChunk.records.emplace_back();
+    takeCursor();
   }
 
   // Not noexcept: growing the pair arrays may throw (ViewWork::setup drops the chunk then).
@@ -591,17 +617,16 @@ private:
       t.colour[0] = t.colour[1] = t.colour[2] = Vec4f(0.0f);  // unread; not left from an earlier record
     // Binned while the record is in the cache: (tile, record) pairs in record order, counted per
     // tile. Most records lie in one tile (its corners' pixel coordinates agree above the tile bits).
-    Chunk& c = mChunk;
     const uint32_t x0 = uint32_t(t.bounds.x0), y0 = uint32_t(t.bounds.y0);
     const uint32_t x1 = uint32_t(t.bounds.x1 - 1), y1 = uint32_t(t.bounds.y1 - 1);
-    const size_t pair = c.pairCount;
-    if (((x0 ^ x1) | (y0 ^ y1)) < uint32_t(TILE_SIZE) && pair < c.pairTile.size()) [[likely]] {
+    const size_t pair = mPairCount;
+    if (((x0 ^ x1) | (y0 ^ y1)) < uint32_t(TILE_SIZE) && pair < mPairSlots) [[likely]] {
       const uint32_t tile = y0 / TILE_SIZE * uint32_t(mTilesX) + x0 / TILE_SIZE;
-      c.pairTile[pair] = tile;
-      c.pairRecord[pair] = uint32_t(c.recordCount);
-      c.pairCount = pair + 1;
-      ++c.recordCount;
-      ++c.tileStart[tile + 1];
+      mPairTile[pair] = tile;
+      mPairRecord[pair] = uint32_t(mRecordCount);
+      mPairCount = pair + 1;
+      ++mRecordCount;
+      ++mTileCounts[tile];
       return;
     }
     binTiles(t);
@@ -609,25 +634,25 @@ private:
 
   // finishRecord's binning for a record over several tiles (or when the pair arrays are full).
   [[gnu::noinline]] void binTiles(const TriangleRecord& t) {
-    Chunk& c = mChunk;
     const TileRange range(t);
     const uint32_t most = range.count();
-    if (c.pairCount + most > c.pairTile.size()) growPairs(most);
-    const uint32_t record = uint32_t(c.recordCount++);
-    uint32_t* const counts = c.tileStart.data() + 1;
+    if (mPairCount + most > mPairSlots) growPairs(most);
+    const uint32_t record = uint32_t(mRecordCount++);
     binRecord(t, range, mView, mTilesX, [&](uint32_t tile) {
-      c.pairTile[c.pairCount] = tile;
-      c.pairRecord[c.pairCount] = record;
-      ++c.pairCount;
-      ++counts[tile];
+      mPairTile[mPairCount] = tile;
+      mPairRecord[mPairCount] = record;
+      ++mPairCount;
+      ++mTileCounts[tile];
     });
   }
 
-  // Room for `more` pairs past pairCount (doubling, so a chunk grows its arrays a few times at most).
+  // Room for `more` pairs past the count (doubling, so a chunk grows its arrays a few times at most).
   [[gnu::noinline]] void growPairs(uint32_t more) {
-    const size_t size = std::max<size_t>({2 * mChunk.pairTile.size(), size_t(mChunk.pairCount) + more, 2 * size_t(CHUNK_TRIANGLES)});
+    putCursor();
+    const size_t size = std::max<size_t>({2 * mChunk.pairTile.size(), mPairCount + more, 2 * size_t(CHUNK_TRIANGLES)});
     mChunk.pairTile.resize(size);
     mChunk.pairRecord.resize(size);
+    takeCursor();
   }
 
   Vec3f faceNormal(const TransformedVertex& a, const TransformedVertex& b, const TransformedVertex& c) const noexcept {
@@ -658,7 +683,14 @@ private:
   Stats& mStats;
   bool mCoverage, mSingleSided;
   int mFrontSign;
-  bool mPerTriangleLight;
+  bool mPerTriangleLight, mFlatNormals;
+  uint32_t mFirstPrimitiveId;
+  TriangleRecord* mRecords = nullptr;
+  size_t mRecordSlots = 0, mRecordCount = 0;
+  uint32_t* mPairTile = nullptr;
+  uint32_t* mPairRecord = nullptr;
+  size_t mPairSlots = 0, mPairCount = 0;
+  uint32_t* mTileCounts = nullptr;  // tileStart + 1
 };
 
 // A view's records (megabytes, written by set-up before any tile starts) are long gone from the

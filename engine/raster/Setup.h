@@ -79,7 +79,8 @@ SetupResult setupTriangle(const SetupVertex& a, const SetupVertex& b, const Setu
 
 // setupTriangle for an unclipped triangle straight from the transform stage (every vertex inside
 // every clip plane), whose snapped area (nonzero) the caller has computed and accepted: the
-// same record, without copying the vertices. Returns Ok or NoSamples.
+// same record, without copying the vertices. Only the sign of area is used (the caller may pass
+// +1 or -1). Returns Ok or NoSamples.
 SetupResult setupTransformedTriangle(const TransformedVertex& a, const TransformedVertex& b,
                                      const TransformedVertex& c, int64_t area, const ViewConstants& view,
                                      TriangleRecord& out) noexcept;
