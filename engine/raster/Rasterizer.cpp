@@ -346,6 +346,9 @@ template <class Emit>
     }
 }
 
+// Record slots a chunk adds at a time (96 KB).
+constexpr size_t RECORD_SLOTS_GROWTH = 256;
+
 // Sets up a draw's triangles into a chunk's records (several for a clipped polygon). The cheap
 // rejections (outside, clipped, zero area, back face) run in one tight loop; survivors are set
 // up in place in the chunk's record slots, which keep their storage between renders (a record
@@ -600,9 +603,11 @@ private:
     if (mRecordCount == mRecordSlots) [[unlikely]] addSlot();
     return mRecords[mRecordCount];
   }
+  // More slots, a few hundred at a time (not one: each growth costs a call; not the whole
+  // reservation: slots are written when made, and most chunks fill a fraction of it).
   [[gnu::noinline]] void addSlot() {
     putCursor();
-    mChunk.records.emplace_back();
+    mChunk.records.resize(mChunk.records.size() + RECORD_SLOTS_GROWTH);
     takeCursor();
   }
 
