@@ -107,6 +107,15 @@ bool lowLanesSet(vi4 mask) noexcept {
 #endif
 }
 
+// (x1 - x0) (y2 - y0) - (x2 - x0) (y1 - y0) of the (x, y) lanes of three vertices: the two
+// differences of each vertex in the lanes of one 2-vector, the two products in another.
+double crossArea(vd4 s0, vd4 s1, vd4 s2) noexcept {
+  typedef double vd2 __attribute__((vector_size(16)));
+  const vd2 p0 = {s0[0], s0[1]}, d1 = vd2{s1[0], s1[1]} - p0, d2 = vd2{s2[0], s2[1]} - p0;
+  const vd2 products = d1 * __builtin_shufflevector(d2, d2, 1, 0);  // (x1 - x0)(y2 - y0), (y1 - y0)(x2 - x0)
+  return products[0] - products[1];
+}
+
 // Whether some 64-bit lane is negative.
 bool anyNegative(vl4 e) noexcept {
 #if defined(__AVX__)
@@ -167,7 +176,6 @@ template <class V>
                 offsetof(TriangleRecord, originY) == offsetof(TriangleRecord, originX) + 4);
   storeAt(t, 0, box);  // bounds (x0, y0, x1, y1)
   if (!lowLanesSet(__builtin_shufflevector(box, box, 2, 3, 2, 3) > box)) return SetupResult::NoSamples;  // x0 < x1, y0 < y1
-  const int32_t originX = box[0], originY = box[1];
   storeAt(t, offsetof(TriangleRecord, originX), __builtin_shufflevector(box, box, 0, 1));
   // maxX - minX and maxY - minY within SMALL_TRIANGLE_PX.
   t.small = lowLanesSet(hi - lo <= int32_t(SMALL_TRIANGLE_PX * SUBPIXEL_ONE));
@@ -190,8 +198,9 @@ template <class V>
   // A box of at most 2 x 2 pixels whose samples are the pixel centres (most triangles of a dense
   // mesh): the exact coverage test of its pixels, E_k >= 0 for all k (lane 3 repeats edge 0).
   // Many such triangles cover no centre and draw nothing: dropped before planes and binning.
-  if (reach == 0 && box[2] - box[0] <= 2 && box[3] - box[1] <= 2) {
-    const bool wide = box[2] - box[0] == 2, tall = box[3] - box[1] == 2;
+  const vi4 boxSize = __builtin_shufflevector(box, box, 2, 3, 2, 3) - box;  // width, height (lanes 0, 1)
+  if (reach == 0 && lowLanesSet(boxSize <= 2)) {
+    const bool wide = boxSize[0] == 2, tall = boxSize[1] == 2;
     const vl4 e10 = edgeC + edgeA, e01 = edgeC + edgeB, e11 = e10 + edgeB;
     if (anyNegative(edgeC) & (!wide | anyNegative(e10)) & (!tall | anyNegative(e01)) & (!(wide & tall) | anyNegative(e11)))
       return SetupResult::NoSamples;
@@ -211,14 +220,17 @@ template <class V>
   // Interpolation planes from the unsnapped positions (the true geometry); from the snapped ones
   // when snapping changed the sign of a sliver's area or the unsnapped area vanished.
   vd4 s0 = screenOf(*v[0]), s1 = screenOf(*v[1]), s2 = screenOf(*v[2]);  // (px, py, invW, depth)
-  double areaD = (s1[0] - s0[0]) * (s2[1] - s0[1]) - (s2[0] - s0[0]) * (s1[1] - s0[1]);
+  double areaD = crossArea(s0, s1, s2);
   if (!(areaD > 0.0) || !std::isfinite(areaD)) [[unlikely]] {
     s0 = vd4{double(v[0]->sx) / double(ONE), double(v[0]->sy) / double(ONE), s0[2], s0[3]};
     s1 = vd4{double(v[1]->sx) / double(ONE), double(v[1]->sy) / double(ONE), s1[2], s1[3]};
     s2 = vd4{double(v[2]->sx) / double(ONE), double(v[2]->sy) / double(ONE), s2[2], s2[3]};
-    areaD = (s1[0] - s0[0]) * (s2[1] - s0[1]) - (s2[0] - s0[0]) * (s1[1] - s0[1]);
+    areaD = crossArea(s0, s1, s2);
   }
-  const double ox = originX + 0.5, oy = originY + 0.5;
+
+  typedef double vd2 __attribute__((vector_size(16)));
+  const vd2 originCentre = __builtin_convertvector(__builtin_shufflevector(box, box, 0, 1), vd2) + 0.5;  // exact
+  const double ox = originCentre[0], oy = originCentre[1];
   const double invArea = 1.0 / areaD;
   // Transposed: qx = (qx0, qx1, qx2, qx0), qy likewise, and the vertices' depths.
   const vd4 lo01 = __builtin_shufflevector(s0, s1, 0, 4, 2, 6);  // px0 px1 invW0 invW1
