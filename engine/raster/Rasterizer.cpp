@@ -331,6 +331,34 @@ template <class Emit>
     emit(uint32_t(r.ty0 * tilesX + r.tx0));
     return;
   }
+#if defined(__AVX2__)
+  // The three edges in the lanes of 64-bit vectors (lane 3, the next field's bytes, is ignored).
+  // E_k at a tile's first pixel and its steps across the tile: the products of edgeA = edgeSubA
+  // ONE (edgeB = edgeSubB ONE) and pixel offsets are those of the 32-bit sub-pixel steps and the
+  // offsets times ONE (< 2^23), exact in vpmuldq; the sums are the scalar loop's integers.
+  static_assert(offsetof(TriangleRecord, edgeSubB) + 16 <= sizeof(TriangleRecord));
+  const __m256i edgeC = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(t.edgeC));
+  const __m128i subA32 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t.edgeSubA));
+  const __m128i subB32 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t.edgeSubB));
+  const __m256i subA = _mm256_cvtepi32_epi64(subA32), subB = _mm256_cvtepi32_epi64(subB32);
+  const __m256i reach = _mm256_mul_epi32(_mm256_cvtepi32_epi64(_mm_add_epi32(_mm_abs_epi32(subA32), _mm_abs_epi32(subB32))),
+                                         _mm256_set1_epi64x(view.sampleReach));
+  const __m256i zero = _mm256_setzero_si256();
+  const auto positive = [&](__m256i v) { return _mm256_and_si256(v, _mm256_cmpgt_epi64(v, zero)); };
+  for (int ty = r.ty0; ty <= r.ty1; ++ty) {
+    const int y0 = std::max(ty * TILE_SIZE, t.bounds.y0), y1 = std::min((ty + 1) * TILE_SIZE, t.bounds.y1) - 1;
+    const __m256i row = _mm256_add_epi64(_mm256_add_epi64(edgeC, reach),
+                                         _mm256_mul_epi32(subB, _mm256_set1_epi64x(int64_t(y0 - t.originY) * SUBPIXEL_ONE)));
+    const __m256i down = positive(_mm256_mul_epi32(subB, _mm256_set1_epi64x(int64_t(y1 - y0) * SUBPIXEL_ONE)));
+    for (int tx = r.tx0; tx <= r.tx1; ++tx) {
+      const int x0 = std::max(tx * TILE_SIZE, t.bounds.x0), x1 = std::min((tx + 1) * TILE_SIZE, t.bounds.x1) - 1;
+      const __m256i e = _mm256_add_epi64(row, _mm256_mul_epi32(subA, _mm256_set1_epi64x(int64_t(x0 - t.originX) * SUBPIXEL_ONE)));
+      const __m256i across = positive(_mm256_mul_epi32(subA, _mm256_set1_epi64x(int64_t(x1 - x0) * SUBPIXEL_ONE)));
+      const __m256i most = _mm256_add_epi64(_mm256_add_epi64(e, across), down);
+      if ((_mm256_movemask_pd(_mm256_castsi256_pd(most)) & 7) == 0) emit(uint32_t(ty * tilesX + tx));
+    }
+  }
+#else
   for (int ty = r.ty0; ty <= r.ty1; ++ty)
     for (int tx = r.tx0; tx <= r.tx1; ++tx) {
       const int x0 = std::max(tx * TILE_SIZE, t.bounds.x0), x1 = std::min((tx + 1) * TILE_SIZE, t.bounds.x1) - 1;
@@ -344,6 +372,7 @@ template <class Emit>
       }
       if (!outside) emit(uint32_t(ty * tilesX + tx));
     }
+#endif
 }
 
 // Record slots a chunk adds at a time (96 KB).
