@@ -6,11 +6,15 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstddef>
 #include <condition_variable>
+#include <cstddef>
+#include <cstdlib>
+#include <memory>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "Clip.h"
@@ -83,6 +87,37 @@ ClipVertex toClipVertex(const Vec4f& clip, const TransformedVertex& v) noexcept 
   return c;
 }
 
+// An array of a trivially copyable type whose elements are not value-initialized: storage
+// the stages write in full before reading (growing a vector would first zero megabytes, in
+// the first frames). The types are aggregates, so malloc'd storage holds their objects once
+// written (implicit object creation).
+template <class T>
+class RawArray {
+  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T> &&
+                alignof(T) <= alignof(std::max_align_t));
+
+public:
+  T* data() const noexcept { return mData.get(); }
+  size_t size() const noexcept { return mSize; }
+  T& operator[](size_t i) const noexcept { return mData.get()[i]; }
+  // At least n elements; the first size() keep their values, the rest are unspecified.
+  void grow(size_t n) {
+    if (n <= mSize) return;
+    void* p = std::realloc(mData.get(), n * sizeof(T));
+    if (!p) throw std::bad_alloc();
+    mData.release();
+    mData.reset(static_cast<T*>(p));
+    mSize = n;
+  }
+
+private:
+  struct Free {
+    void operator()(T* p) const noexcept { std::free(p); }
+  };
+  std::unique_ptr<T, Free> mData;
+  size_t mSize = 0;
+};
+
 // Phases of one view's work; each phase is a list of independent jobs.
 enum Phase : uint32_t { PREPARE = 0, TRANSFORM, SETUP, TILES, DONE };
 
@@ -106,7 +141,7 @@ struct Chunk {
   size_t recordCount = 0;
   // (tile, record) before sorting: [0, pairCount) of arrays kept at their size between renders
   // (written by index, no push_back: capacity is checked once per record for all its tiles).
-  std::vector<uint32_t> pairTile, pairRecord;
+  RawArray<uint32_t> pairTile, pairRecord;
   size_t pairCount = 0;
   std::vector<uint32_t> tileStart;             // tileCount + 1 offsets into tileRecords
   std::vector<uint32_t> tileRecords;
@@ -125,7 +160,7 @@ struct ViewWork {
   std::vector<DrawState> states;      // per ordered draw
   std::vector<size_t> vertexOffset;   // per ordered draw, into vertices
   std::vector<uint8_t> invalid;       // per ordered draw, set by transform jobs
-  std::vector<TransformedVertex> vertices;
+  RawArray<TransformedVertex> vertices;  // written whole by the transform jobs
   std::vector<TransformJob> transformJobs;
   std::vector<Chunk> chunks;
   uint32_t chunkCount = 0;
@@ -274,7 +309,7 @@ void ViewWork::prepare() {
       transformJobs.push_back(j);
     }
   }
-  if (vertices.size() < vertexTotal) vertices.resize(vertexTotal);
+  vertices.grow(vertexTotal);
 
   // Set-up chunks of about CHUNK_TRIANGLES triangles, in draw order.
   auto newChunk = [&]() -> Chunk& {
@@ -684,8 +719,8 @@ private:
   [[gnu::noinline]] void growPairs(uint32_t more) {
     putCursor();
     const size_t size = std::max<size_t>({2 * mChunk.pairTile.size(), mPairCount + more, 2 * size_t(CHUNK_TRIANGLES)});
-    mChunk.pairTile.resize(size);
-    mChunk.pairRecord.resize(size);
+    mChunk.pairTile.grow(size);
+    mChunk.pairRecord.grow(size);
     takeCursor();
   }
 
