@@ -1,5 +1,8 @@
 // Orchestration of the rasterizer's stages over a batch of views: prepare (validate, cull,
 // order), transform, set-up + binning, tiles (rasterize, shade, resolve), on a worker pool.
+// Set-up of a survivor inline in the triangle loop (the kernel part of Setup.h; defined before
+// any include, since Rasterize.h includes Setup.h too).
+#define CAVERN_SETUP_KERNEL
 #include "cavern/raster/Rasterizer.h"
 
 #include <algorithm>
@@ -555,7 +558,7 @@ private:
 
 private:
   // Facing and area accepted; the record is kept when some sample is in its bounding box.
-  void unclipped(uint32_t index, const TransformedVertex& a, const TransformedVertex& b, const TransformedVertex& c,
+  [[gnu::always_inline]] void unclipped(uint32_t index, const TransformedVertex& a, const TransformedVertex& b, const TransformedVertex& c,
                  int64_t area, int screenSign) {
     TriangleRecord& t = slot();
     SetupResult r;
@@ -572,7 +575,8 @@ private:
       int found = 0;
       r = setupTriangle(sv[0], sv[1], sv[2], 0, mView, found, t);
     } else {
-      r = setupTransformedTriangle(a, b, c, area, mView, t);
+      int screenSignFound = 0;  // = screenSign
+      r = setup_kernel::setupWithArea(a, b, c, area, 0, mView, screenSignFound, t);  // setupTransformedTriangle, inline
     }
     if (r != SetupResult::Ok) return;  // NoSamples
     finishRecord(t, mFirstPrimitiveId + index, screenSign != mFrontSign);
