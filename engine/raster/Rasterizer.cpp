@@ -836,14 +836,18 @@ void ViewWork::tile(uint32_t index) noexcept {
   tc.view = &constants;
   tc.buffers = &buffers;
   tc.surface = job.target->surface.empty() ? nullptr : job.target->surface.data();
+  const DrawState* const drawStates = states.data();
   for (uint32_t k = 0; k < chunkCount; ++k) {
     const Chunk& c = chunks[k];
-    const uint32_t begin = c.tileStart[index], end = c.tileStart[index + 1];
-    for (uint32_t i = begin; i < end && i < begin + PREFETCH_RECORDS; ++i) prefetchRecord(c.records[c.tileRecords[i]]);
-    for (uint32_t i = begin; i < end; ++i) {
-      if (i + PREFETCH_RECORDS < end) prefetchRecord(c.records[c.tileRecords[i + PREFETCH_RECORDS]]);
-      const TriangleRecord& t = c.records[c.tileRecords[i]];
-      rasterizeInTile(t, states[t.draw], tc);
+    // Locals the per-record call cannot change (the chunk's vectors are reloaded otherwise).
+    const TriangleRecord* const records = c.records.data();
+    const uint32_t* const list = c.tileRecords.data() + c.tileStart[index];
+    const uint32_t n = c.tileStart[index + 1] - c.tileStart[index];
+    for (uint32_t i = 0; i < n && i < PREFETCH_RECORDS; ++i) prefetchRecord(records[list[i]]);
+    for (uint32_t i = 0; i < n; ++i) {
+      if (i + PREFETCH_RECORDS < n) prefetchRecord(records[list[i + PREFETCH_RECORDS]]);
+      const TriangleRecord& t = records[list[i]];
+      rasterizeInTile(t, drawStates[t.draw], tc);
     }
   }
   resolveVisibility(tc);
