@@ -530,6 +530,12 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
   if (queue.count) flush<S>(c, queue, tile, zMin, zMax);
 }
 
+// Triangles at most this many pixels wide (and small) skip the 8x8 block traversal of the deferred
+// pass: 2CylinderEngine's block-path triangles are 58 % at most 16 px wide and 61 % at most 8 px
+// tall, where per-block set-up and tests cost more than the rows they would skip. (callgrind per
+// frame, engine: 106.8M blocks only, 104.6M at 16, 104.2M at 24, 104.0M at 32.)
+constexpr int NARROW_RUN_PX = 24;
+
 // The deferred raster pass (one sample, opaque draws, lit): coverage and the depth test only,
 // the nearest triangle's index into the visibility buffer; the tile's visible pixels are shaded
 // once each when the tile is finished (resolveVisibility). Edge values run in 32-bit lanes
@@ -644,6 +650,35 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
       for (int k = 0; k < 3; ++k) ev[k] += rowB[k];
       if (!simd::bits(cov)) continue;
       depthRow(li, cov, float(zX + t.depth[2] * double(y - t.originY)));
+    }
+    tile.fragments += fragments;
+    return uint32_t(fragments);
+  }
+  if (t.small && r.x1 - r.x0 <= NARROW_RUN_PX) {
+    // Nine to NARROW_RUN_PX pixels wide (slivers of a detailed model; most span a few rows):
+    // the block path's lane runs (8-aligned, so the row depths are the same values) row by row,
+    // without the per-block set-up and tests. The hierarchical depth test only skips work, so
+    // leaving it out changes no pixel.
+    const int bx0 = r.x0 - r.x0 % BLOCK_SIZE;
+    const int runs = (r.x1 - bx0 + simd::LANES - 1) / simd::LANES;
+    constexpr int MAX_RUNS = NARROW_RUN_PX / simd::LANES + 1;  // an unaligned box spans one more
+    vi8 ev[MAX_RUNS][3], valid[MAX_RUNS];
+    double zX[MAX_RUNS];
+    for (int j = 0; j < runs; ++j) {
+      const int bx = bx0 + j * simd::LANES;
+      for (int k = 0; k < 3; ++k)
+        ev[j][k] = splati(int32_t(edgeAt(bx, r.y0, k) + sampleOffset[k])) + laneA[k];
+      valid[j] = (laneI >= splati(r.x0 - bx)) & (laneI < splati(r.x1 - bx));
+      zX[j] = t.depth[0] + t.depth[1] * double(bx - t.originX);
+    }
+    size_t li = size_t(r.y0 - tile.rect.y0) * TILE_SIZE + size_t(bx0 - tile.rect.x0);
+    for (int y = r.y0; y < r.y1; ++y, li += TILE_SIZE) {
+      const double zY = t.depth[2] * double(y - t.originY);
+      for (int j = 0; j < runs; ++j) {
+        const vi8 cov = ((ev[j][0] | ev[j][1] | ev[j][2]) >= 0) & valid[j];
+        for (int k = 0; k < 3; ++k) ev[j][k] += rowB[k];
+        if (simd::bits(cov)) depthRow(li + size_t(j) * simd::LANES, cov, float(zX[j] + zY));
+      }
     }
     tile.fragments += fragments;
     return uint32_t(fragments);
