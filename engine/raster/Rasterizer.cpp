@@ -436,12 +436,10 @@ public:
   void triangles(uint32_t first, uint32_t count) {
     Rejected rejected;
     uint32_t index = first;
-#if defined(__AVX2__)
-    // Gathers address a vertex by a 32-bit index times 80 bytes (scale 4 of index * 20).
-    if (mDraw.vertexCount <= uint32_t(INT32_MAX / (sizeof(TransformedVertex) / 4))) {
-      for (; index + 8 <= first + count; index += 8) eight(index, rejected);
-    }
-#endif
+    // (An AVX2 version rejecting eight triangles at a time, their vertices' outcodes and snapped
+    // positions gathered, ran 20 % fewer instructions through set-up but took longer on this
+    // machine, an AMD Zen 5: tori-1m's front end 24.6 ms against 21.9 ms per frame on one thread;
+    // its gathers are slow. The scalar loop stays.)
     const uint32_t* idx = mDraw.indices + 3 * size_t(index);
     for (; index < first + count; ++index, idx += 3) one(index, idx, rejected);
     putCursor();
@@ -484,77 +482,6 @@ private:
     unclipped(index, a, b, c, area, screenSign);
   }
 
-#if defined(__AVX2__)
-  // Triangles [index, index + 8): the rejections of one() in the lanes of 32-bit vectors (the
-  // vertices' outcodes and snapped positions gathered, the areas as exact 64-bit products of
-  // 32-bit differences), then the survivors one by one in triangle order, as one() would.
-  void eight(uint32_t index, Rejected& rejected) {
-    const uint32_t* idx = mDraw.indices + 3 * size_t(index);
-    // The 24 indices in three loads: vertex a's eight (idx[3 j]) lie in disjoint lanes of the
-    // three, as do b's and c's: two blends gather them, one permute puts them in order.
-    const __m256i l0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx));
-    const __m256i l1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + 8));
-    const __m256i l2 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx + 16));
-    const __m256i ia = _mm256_permutevar8x32_epi32(_mm256_blend_epi32(_mm256_blend_epi32(l0, l1, 0x92), l2, 0x24),
-                                                   _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5));
-    const __m256i ib = _mm256_permutevar8x32_epi32(_mm256_blend_epi32(_mm256_blend_epi32(l0, l1, 0x24), l2, 0x49),
-                                                   _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6));
-    const __m256i ic = _mm256_permutevar8x32_epi32(_mm256_blend_epi32(_mm256_blend_epi32(l0, l1, 0x49), l2, 0x92),
-                                                   _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));
-    static_assert(sizeof(TransformedVertex) % 4 == 0 && offsetof(TransformedVertex, outcode) == 0 &&
-                  offsetof(TransformedVertex, sx) == 4 && offsetof(TransformedVertex, sy) == 8);
-    const __m256i stride = _mm256_set1_epi32(int32_t(sizeof(TransformedVertex) / 4));
-    const __m256i oa = _mm256_mullo_epi32(ia, stride), ob = _mm256_mullo_epi32(ib, stride), oc = _mm256_mullo_epi32(ic, stride);
-    const int* const base = reinterpret_cast<const int*>(mVertices);
-    const __m256i codeA = _mm256_i32gather_epi32(base, oa, 4), codeB = _mm256_i32gather_epi32(base, ob, 4),
-                  codeC = _mm256_i32gather_epi32(base, oc, 4);
-    const __m256i ax = _mm256_i32gather_epi32(base + 1, oa, 4), ay = _mm256_i32gather_epi32(base + 2, oa, 4);
-    const __m256i bx = _mm256_i32gather_epi32(base + 1, ob, 4), by = _mm256_i32gather_epi32(base + 2, ob, 4);
-    const __m256i cx = _mm256_i32gather_epi32(base + 1, oc, 4), cy = _mm256_i32gather_epi32(base + 2, oc, 4);
-    const __m256i zero = _mm256_setzero_si256();
-    const auto bitsOf = [](__m256i mask) { return uint32_t(_mm256_movemask_ps(_mm256_castsi256_ps(mask))); };
-    const uint32_t reject = ~bitsOf(_mm256_cmpeq_epi32(
-        _mm256_and_si256(_mm256_and_si256(codeA, codeB), _mm256_and_si256(codeC, _mm256_set1_epi32(int32_t(OUT_REJECT_MASK)))),
-        zero)) & 0xFFu;
-    const uint32_t clip = ~bitsOf(_mm256_cmpeq_epi32(
-        _mm256_and_si256(_mm256_or_si256(_mm256_or_si256(codeA, codeB), codeC), _mm256_set1_epi32(int32_t(OUT_CLIP_MASK))),
-        zero)) & 0xFFu;
-    // Snapped coordinates are within 2^25: the differences fit in 32 bits, the products in 64.
-    // Even triangles in the low halves of the 64-bit lanes, odd ones (shifted down) in the high.
-    const __m256i dxb = _mm256_sub_epi32(bx, ax), dyc = _mm256_sub_epi32(cy, ay);
-    const __m256i dxc = _mm256_sub_epi32(cx, ax), dyb = _mm256_sub_epi32(by, ay);
-    const __m256i areaEven = _mm256_sub_epi64(_mm256_mul_epi32(dxb, dyc), _mm256_mul_epi32(dxc, dyb));
-    const __m256i areaOdd = _mm256_sub_epi64(_mm256_mul_epi32(_mm256_srli_epi64(dxb, 32), _mm256_srli_epi64(dyc, 32)),
-                                             _mm256_mul_epi32(_mm256_srli_epi64(dxc, 32), _mm256_srli_epi64(dyb, 32)));
-    // 64-bit masks of lane pairs: the even triangle's in the low half, the odd one's in the high.
-    const uint32_t flat = bitsOf(_mm256_blend_epi32(_mm256_cmpeq_epi64(areaEven, zero), _mm256_cmpeq_epi64(areaOdd, zero), 0xAA));
-    const uint32_t positive = bitsOf(_mm256_blend_epi32(_mm256_cmpgt_epi64(areaEven, zero), _mm256_cmpgt_epi64(areaOdd, zero), 0xAA));
-    const uint32_t unclippedLive = ~reject & ~clip & 0xFFu;
-    const uint32_t degenerate = unclippedLive & flat;
-    const uint32_t front = mFrontSign > 0 ? positive : ~positive;
-    const uint32_t back = mSingleSided ? unclippedLive & ~flat & ~front : 0u;
-    rejected.outside += uint32_t(__builtin_popcount(reject));
-    rejected.degenerate += uint32_t(__builtin_popcount(degenerate));
-    rejected.backfacing += uint32_t(__builtin_popcount(back));
-    const uint32_t clipLive = clip & ~reject;
-    alignas(32) uint32_t offset[3][8];  // of a, b, c, in 4-byte units
-    _mm256_store_si256(reinterpret_cast<__m256i*>(offset[0]), oa);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(offset[1]), ob);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(offset[2]), oc);
-    for (uint32_t work = (unclippedLive & ~degenerate & ~back) | clipLive; work != 0; work &= work - 1) {
-      const uint32_t j = uint32_t(__builtin_ctz(work));
-      const TransformedVertex& a = *reinterpret_cast<const TransformedVertex*>(base + offset[0][j]);
-      const TransformedVertex& b = *reinterpret_cast<const TransformedVertex*>(base + offset[1][j]);
-      const TransformedVertex& c = *reinterpret_cast<const TransformedVertex*>(base + offset[2][j]);
-      if (clipLive >> j & 1u) [[unlikely]] {
-        clipped(index + j, idx + 3 * j, a, b, c, (a.outcode | b.outcode | c.outcode) & OUT_CLIP_MASK);
-      } else {
-        const int screenSign = positive >> j & 1u ? 1 : -1;
-        unclipped(index + j, a, b, c, screenSign, screenSign);  // the sign stands for the area
-      }
-    }
-  }
-#endif
 
 private:
   // Facing and area accepted; the record is kept when some sample is in its bounding box.

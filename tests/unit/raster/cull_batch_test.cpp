@@ -1,7 +1,8 @@
-// Set-up rejects a draw's triangles eight at a time (outside, clipped, zero area, back face in
-// vector lanes) and the last few one by one: both must keep, count and order the same
-// triangles. A draw rendered whole equals, bit for bit and in every triangle count, the same
-// triangles rendered as draws of at most seven (which take the one-by-one path only).
+// Set-up's rejections (outside, clipped, zero area, back face) keep, count and order the same
+// triangles however a mesh is split into draws: a draw rendered whole equals, bit for bit and in
+// every triangle count, the same triangles rendered as draws of at most seven. (It guarded an
+// eight-at-a-time AVX2 rejection loop against the one-by-one loop; that loop was slower on this
+// machine and was removed, and the test stays as the invariant of per-draw set-up.)
 #include <gtest/gtest.h>
 
 #include <random>
@@ -65,7 +66,7 @@ void render(const View& view, const std::vector<DrawItem>& draws, Target& target
   r.render(view, draws, target, &stats);
 }
 
-TEST(CullBatch, EightAtATimeEqualsOneByOne) {
+TEST(CullBatch, WholeDrawEqualsDrawsOfAtMostSeven) {
   for (uint32_t seed : {1u, 2u, 3u}) {
     const CullSoup soup(seed);
     for (const ShadingMode mode : {ShadingMode::Lit, ShadingMode::CoverageCount}) {
