@@ -12,6 +12,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <mutex>
 #include <new>
@@ -96,8 +97,7 @@ ClipVertex toClipVertex(const Vec4f& clip, const TransformedVertex& v) noexcept 
 // written (implicit object creation).
 template <class T>
 class RawArray {
-  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T> &&
-                alignof(T) <= alignof(std::max_align_t));
+  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
 
 public:
   T* data() const noexcept { return mData.get(); }
@@ -106,9 +106,17 @@ public:
   // At least n elements; the first size() keep their values, the rest are unspecified.
   void grow(size_t n) {
     if (n <= mSize) return;
-    void* p = std::realloc(mData.get(), n * sizeof(T));
-    if (!p) throw std::bad_alloc();
-    mData.release();
+    void* p;
+    if constexpr (alignof(T) <= alignof(std::max_align_t)) {
+      p = std::realloc(mData.get(), n * sizeof(T));
+      if (!p) throw std::bad_alloc();
+      mData.release();
+    } else {
+      static_assert(sizeof(T) % alignof(T) == 0);
+      p = std::aligned_alloc(alignof(T), n * sizeof(T));
+      if (!p) throw std::bad_alloc();
+      if (mSize) std::memcpy(p, mData.get(), mSize * sizeof(T));
+    }
     mData.reset(static_cast<T*>(p));
     mSize = n;
   }
@@ -138,7 +146,7 @@ struct Segment {
 // One set-up + binning job: its triangles' records, binned by tile (counting sort).
 struct Chunk {
   std::vector<Segment> segments;
-  std::vector<TriangleRecord> records;  // slots; [0, recordCount) hold this render's records
+  RawArray<TriangleRecord> records;  // slots; [0, recordCount) hold this render's records (written whole by set-up)
   // (size_t counts: the uint32_t stores of set-up and binning cannot alias them, so they stay in
   // registers.)
   size_t recordCount = 0;
@@ -602,7 +610,7 @@ private:
   // reservation: slots are written when made, and most chunks fill a fraction of it).
   [[gnu::noinline]] void addSlot() {
     putCursor();
-    mChunk.records.resize(mChunk.records.size() + RECORD_SLOTS_GROWTH);
+    mChunk.records.grow(mChunk.records.size() + RECORD_SLOTS_GROWTH);
     takeCursor();
   }
 
@@ -713,9 +721,9 @@ void ViewWork::setup(uint32_t index) noexcept {
   c.pairCount = 0;
   const size_t tileCount = size_t(tilesX) * size_t(tilesY);
   try {
-    // Room for a chunk's usual records up front: growing by doubling would copy the slots (and
-    // fault in the copies) during the first frames.
-    if (c.records.capacity() < CHUNK_TRIANGLES) c.records.reserve(CHUNK_TRIANGLES);
+    // Slots for a chunk's usual records up front (its memory is faulted in only where records
+    // are written): growing by doubling would copy the slots during the first frames.
+    c.records.grow(CHUNK_TRIANGLES);
     c.tileStart.assign(tileCount + 1, 0);  // counts per tile (at t + 1) while binning
     for (const Segment& s : c.segments) {
       if (invalid[s.draw]) continue;
