@@ -22,11 +22,14 @@ inline constexpr int32_t MAX_VIEWPORT_PX = 16384;
 // is skipped with one test, a block fully inside skips the per-pixel edge tests.
 inline constexpr int BLOCK_SIZE = 8;
 
-// Tile size for binning and threading: a tile's depth and colour (64 x 64 x 4 B = 16 KB each at
-// one sample) stay in L1/L2 while its triangles are rasterized; 1024 x 768 is 16 x 12 tiles, a
-// few dozen tiles per worker, enough to balance two to eight threads. (128 measured on the
-// 2CylinderEngine CAVE frame: 1 % fewer instructions, the same frame time.)
-inline constexpr int TILE_SIZE = 64;
+// Tile size for binning and threading: a tile's depth, colour, ids and visibility (128 x 128 x
+// 4 B = 64 KB each at one sample) stay in L2 while its triangles are rasterized; 1024 x 768 is
+// 8 x 6 tiles, 1280 x 1024 is 10 x 8, enough to balance two threads (more threads want 64).
+// Fewer tiles per triangle means less per-(triangle, tile) work. Measured, 2 threads, idle
+// 2-core EPYC (Zen 5), llvmpipe_compare --renderer cavern --frames 15, ms at 64 / 128 / 256:
+// 2CylinderEngine 6.77 / 6.27 / 6.21, tori-10k 5.94 / 5.70 / 5.95, tori-100k 10.5 / 10.05 /
+// 10.2, tori-1m 32.3 / 31.3 / 32.0, fill-32 10.5 / 10.5 / 11.0, CAVE frame 15.5 / 14.55 / 14.35.
+inline constexpr int TILE_SIZE = 128;
 inline constexpr int TILE_PIXELS = TILE_SIZE * TILE_SIZE;
 inline constexpr int TILE_BLOCKS = (TILE_SIZE / BLOCK_SIZE) * (TILE_SIZE / BLOCK_SIZE);
 
