@@ -1,8 +1,6 @@
 // Orchestration of the rasterizer's stages over a batch of views: prepare (validate, cull,
 // order), transform, set-up + binning, tiles (rasterize, shade, resolve), on a worker pool.
-// Set-up of a survivor inline in the triangle loop (the kernel part of Setup.h; defined before
-// any include, since Rasterize.h includes Setup.h too).
-#define CAVERN_SETUP_KERNEL
+// Set-up of a survivor inline in the triangle loop (SetupKernel.h).
 #include "cavern/raster/Rasterizer.h"
 
 #include <algorithm>
@@ -27,6 +25,7 @@
 #include "Rasterize.h"
 #include "Resolve.h"
 #include "Setup.h"
+#include "SetupKernel.h"
 #include "Shade.h"
 #include "Srgb.h"
 #include "Transform.h"

@@ -1,7 +1,7 @@
 // Triangle set-up: snapping to the sub-pixel grid, integer edge functions, interpolation planes.
-// The set-up kernel (Setup.h) is compiled here and in Rasterizer.cpp, with the raster SIMD flags.
-#define CAVERN_SETUP_KERNEL
+// The set-up kernel (SetupKernel.h) is compiled here and in Rasterizer.cpp, with the raster SIMD flags.
 #include "Setup.h"
+#include "SetupKernel.h"
 
 #include <cmath>
 
