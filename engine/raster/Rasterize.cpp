@@ -936,12 +936,23 @@ void resolveVisibility(TileContext& tile) noexcept {
       if (!used) continue;
       simd::storeu(at, none);
       const vu8 index = lane + li;
-      do {
+      // The first two triangles of the run without a branch on how many there are (one or two,
+      // unpredictably, at the edges of larger triangles): with one, the second store has an empty
+      // mask and lands in the first's slack. Three or more (rare) loop.
+      const uint32_t k0 = v[std::countr_zero(used)];
+      const uint32_t mine0 = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k0)));
+      fill[k0] += uint32_t(simd::compressStore(pixels + fill[k0], index, mine0));
+      used &= ~mine0;
+      const uint32_t k1 = used ? uint32_t(v[std::countr_zero(used)]) : k0;
+      const uint32_t mine1 = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k1))) & used;
+      fill[k1] += uint32_t(simd::compressStore(pixels + fill[k1], index, mine1));
+      used &= ~mine1;
+      while (used) {
         const uint32_t k = v[std::countr_zero(used)];
         const uint32_t mine = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k)));
         fill[k] += uint32_t(simd::compressStore(pixels + fill[k], index, mine));
         used &= ~mine;
-      } while (used);
+      }
     }
   // A triangle with at least eight visible pixels is shaded from its own splat constants; the
   // pixels of smaller ones (most of a detailed model's triangles cover one to three) are batched
