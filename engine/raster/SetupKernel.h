@@ -59,18 +59,10 @@ inline vi4 snappedXY(const SetupVertex& v) noexcept {
 }
 
 // (px, py, invW, depth): adjacent doubles in both vertex types.
-inline vd4 screenOf(const TransformedVertex& v) noexcept {
-  static_assert(offsetof(TransformedVertex, py) == offsetof(TransformedVertex, px) + 8 &&
-                offsetof(TransformedVertex, invW) == offsetof(TransformedVertex, px) + 16 &&
-                offsetof(TransformedVertex, depth) == offsetof(TransformedVertex, px) + 24);
-  vd4 r;
-  std::memcpy(&r, &v.px, sizeof r);
-  return r;
-}
-inline vd4 screenOf(const SetupVertex& v) noexcept {
-  static_assert(offsetof(SetupVertex, py) == offsetof(SetupVertex, px) + 8 &&
-                offsetof(SetupVertex, invW) == offsetof(SetupVertex, px) + 16 &&
-                offsetof(SetupVertex, depth) == offsetof(SetupVertex, px) + 24);
+template <class V>
+inline vd4 screenOf(const V& v) noexcept {
+  static_assert(offsetof(V, py) == offsetof(V, px) + 8 && offsetof(V, invW) == offsetof(V, px) + 16 &&
+                offsetof(V, depth) == offsetof(V, px) + 24);
   vd4 r;
   std::memcpy(&r, &v.px, sizeof r);
   return r;

@@ -1,0 +1,64 @@
+// The spec's set-up formulas for a record's edge functions (top-left rule folded in), double
+// interpolation planes, varyings and depth range, evaluated one scalar at a time: shared by the
+// white-box set-up tests (each checks its bounding box first).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "../../../engine/raster/Setup.h"
+#include "StageTestUtil.h"
+
+namespace rastertest {
+
+// t is the record set up from v (ordered to a positive snapped area); its bounds and origin are
+// already checked.
+inline void expectEdgesAndPlanes(const TransformedVertex* v[3], const TriangleRecord& t) {
+  const int64_t half = SUB / 2;
+  const int64_t osx = SUB * t.originX + half, osy = SUB * t.originY + half;
+  for (int k = 0; k < 3; ++k) {
+    const TransformedVertex& p = *v[k];
+    const TransformedVertex& q = *v[(k + 1) % 3];
+    const int64_t dx = int64_t(q.sx) - p.sx, dy = int64_t(q.sy) - p.sy;
+    const bool topLeft = dy < 0 || (dy == 0 && dx > 0);
+    EXPECT_EQ(t.edgeC[k], dx * (osy - p.sy) - dy * (osx - p.sx) - (topLeft ? 0 : 1));
+    EXPECT_EQ(t.edgeA[k], -dy * SUB);
+    EXPECT_EQ(t.edgeB[k], dx * SUB);
+    EXPECT_EQ(t.edgeSubA[k], int32_t(-dy));
+    EXPECT_EQ(t.edgeSubB[k], int32_t(dx));
+  }
+  double qx[3], qy[3];
+  for (int k = 0; k < 3; ++k) {
+    qx[k] = v[k]->px;
+    qy[k] = v[k]->py;
+  }
+  double area = (qx[1] - qx[0]) * (qy[2] - qy[0]) - (qx[2] - qx[0]) * (qy[1] - qy[0]);
+  if (!(area > 0.0) || !std::isfinite(area)) {
+    for (int k = 0; k < 3; ++k) {
+      qx[k] = double(v[k]->sx) / double(SUB);
+      qy[k] = double(v[k]->sy) / double(SUB);
+    }
+    area = (qx[1] - qx[0]) * (qy[2] - qy[0]) - (qx[2] - qx[0]) * (qy[1] - qy[0]);
+  }
+  const double ox = t.originX + 0.5, oy = t.originY + 0.5, invArea = 1.0 / area;
+  double depth[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; ++k) {
+    const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    const double l0 = ((qx[k1] - ox) * (qy[k2] - oy) - (qx[k2] - ox) * (qy[k1] - oy)) * invArea;
+    const double lx = (qy[k1] - qy[k2]) * invArea;
+    const double ly = (qx[k2] - qx[k1]) * invArea;
+    EXPECT_TRUE(sameBits(t.q[k][0], l0 * v[k]->invW));
+    EXPECT_TRUE(sameBits(t.q[k][1], lx * v[k]->invW));
+    EXPECT_TRUE(sameBits(t.q[k][2], ly * v[k]->invW));
+    depth[0] += l0 * v[k]->depth;
+    depth[1] += lx * v[k]->depth;
+    depth[2] += ly * v[k]->depth;
+    for (int m = 0; m < VARYING_COUNT; ++m) EXPECT_TRUE(sameBits(t.varyings[k][m], v[k]->varyings[m]));
+  }
+  for (int j = 0; j < 3; ++j) EXPECT_TRUE(sameBits(t.depth[j], depth[j]));
+  const float d[3] = {float(v[0]->depth), float(v[1]->depth), float(v[2]->depth)};
+  EXPECT_EQ(t.depthMin, std::min({d[0], d[1], d[2]}));
+  EXPECT_EQ(t.depthMax, std::max({d[0], d[1], d[2]}));
+}
+
+}  // namespace rastertest
