@@ -1,6 +1,6 @@
-// The spec's set-up formulas for a record's edge functions (top-left rule folded in), double
-// interpolation planes, varyings and depth range, evaluated one scalar at a time: shared by the
-// white-box set-up tests (each checks its bounding box first).
+// The spec's set-up formulas for a record's bounding box terms, edge functions (top-left rule
+// folded in), double interpolation planes, varyings and depth range, evaluated one scalar at a
+// time: shared by the white-box set-up tests (each checks its bounding box its own way first).
 #pragma once
 
 #include <algorithm>
@@ -10,6 +10,23 @@
 #include "StageTestUtil.h"
 
 namespace rastertest {
+
+inline int64_t floorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// The snapped vertices' extremes (sub-pixel units).
+struct SnappedBox {
+  int64_t minX, maxX, minY, maxY;
+};
+inline SnappedBox snappedBox(const TransformedVertex* v[3]) {
+  SnappedBox b{v[0]->sx, v[0]->sx, v[0]->sy, v[0]->sy};
+  for (int i = 1; i < 3; ++i) {
+    b.minX = std::min<int64_t>(b.minX, v[i]->sx);
+    b.maxX = std::max<int64_t>(b.maxX, v[i]->sx);
+    b.minY = std::min<int64_t>(b.minY, v[i]->sy);
+    b.maxY = std::max<int64_t>(b.maxY, v[i]->sy);
+  }
+  return b;
+}
 
 // t is the record set up from v (ordered to a positive snapped area); its bounds and origin are
 // already checked.

@@ -19,8 +19,6 @@ namespace {
 
 constexpr int64_t ONE = SUBPIXEL_ONE;
 
-int64_t floorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
-
 // Whether the pixel centre (x, y) is inside (a, b, c) (positive snapped area), top-left rule.
 bool coversCentre(const TransformedVertex* v[3], int x, int y) {
   const int64_t px = ONE * x + ONE / 2, py = ONE * y + ONE / 2;
@@ -39,13 +37,8 @@ bool coversCentre(const TransformedVertex* v[3], int x, int y) {
 // it has no record: no pixel's samples can be in the bounding box, or the box has at most 2 x 2
 // pixels, the samples are at their centres (sampleReach 0) and the triangle covers none.
 bool expectRecord(const TransformedVertex* v[3], const ViewConstants& view, const TriangleRecord& t) {
-  int64_t minX = v[0]->sx, maxX = minX, minY = v[0]->sy, maxY = minY;
-  for (int i = 1; i < 3; ++i) {
-    minX = std::min<int64_t>(minX, v[i]->sx);
-    maxX = std::max<int64_t>(maxX, v[i]->sx);
-    minY = std::min<int64_t>(minY, v[i]->sy);
-    maxY = std::max<int64_t>(maxY, v[i]->sy);
-  }
+  const SnappedBox box = snappedBox(v);
+  const int64_t minX = box.minX, maxX = box.maxX, minY = box.minY, maxY = box.maxY;
   const int64_t half = ONE / 2, reach = view.sampleReach;
   auto clampTo = [](int64_t x, int hi) { return int(std::clamp<int64_t>(x, 0, hi)); };
   const PixelRect bounds{clampTo(-floorDiv(-(minX - half - reach), ONE), view.width),

@@ -15,18 +15,11 @@
 namespace rastertest {
 namespace {
 
-int64_t floorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
-
 // The record fields set-up must produce for (a, b, c) with positive snapped area (already
 // ordered), evaluated term by term as the spec writes them.
 void expectRecord(const TransformedVertex* v[3], const ViewConstants& view, const TriangleRecord& t) {
-  int64_t minX = v[0]->sx, maxX = minX, minY = v[0]->sy, maxY = minY;
-  for (int i = 1; i < 3; ++i) {
-    minX = std::min<int64_t>(minX, v[i]->sx);
-    maxX = std::max<int64_t>(maxX, v[i]->sx);
-    minY = std::min<int64_t>(minY, v[i]->sy);
-    maxY = std::max<int64_t>(maxY, v[i]->sy);
-  }
+  const SnappedBox box = snappedBox(v);
+  const int64_t minX = box.minX, maxX = box.maxX, minY = box.minY, maxY = box.maxY;
   const int64_t half = SUB / 2;
   auto clampTo = [](int64_t x, int hi) { return int(std::clamp<int64_t>(x, 0, hi)); };
   EXPECT_EQ(t.bounds.x0, clampTo(-floorDiv(-(minX - half), SUB), view.width));
