@@ -28,6 +28,28 @@ inline SnappedBox snappedBox(const TransformedVertex* v[3]) {
   return b;
 }
 
+// Triangle (tv[0], tv[1], tv[2]) set up through both entry points: the transformed vertices, and
+// the same values as SetupVertex (the clipped-polygon path). area: its snapped area, nonzero.
+struct SetUpBothWays {
+  SetupResult fromTransformed, fromClipped;
+  TriangleRecord transformed, clipped;
+  int sign = 0;        // the clipped path's screen sign
+  const TransformedVertex* ordered[3];  // tv ordered to a positive area, as set-up orders it
+};
+inline int64_t snappedArea(const TransformedVertex (&tv)[3]) {
+  const TransformedVertex &a = tv[0], &b = tv[1], &c = tv[2];
+  return (int64_t(b.sx) - a.sx) * (int64_t(c.sy) - a.sy) - (int64_t(c.sx) - a.sx) * (int64_t(b.sy) - a.sy);
+}
+inline void setUpBothWays(const TransformedVertex (&tv)[3], int64_t area, const ViewConstants& view, SetUpBothWays& r) {
+  r.fromTransformed = setupTransformedTriangle(tv[0], tv[1], tv[2], area, view, r.transformed);
+  SetupVertex sv[3];
+  for (int i = 0; i < 3; ++i) sv[i] = SetupVertex{tv[i].sx, tv[i].sy, tv[i].px, tv[i].py, tv[i].invW, tv[i].depth, tv[i].varyings};
+  r.fromClipped = setupTriangle(sv[0], sv[1], sv[2], 0, view, r.sign, r.clipped);
+  r.ordered[0] = &tv[0];
+  r.ordered[1] = area > 0 ? &tv[1] : &tv[2];
+  r.ordered[2] = area > 0 ? &tv[2] : &tv[1];
+}
+
 // t is the record set up from v (ordered to a positive snapped area); its bounds and origin are
 // already checked.
 inline void expectEdgesAndPlanes(const TransformedVertex* v[3], const TriangleRecord& t) {

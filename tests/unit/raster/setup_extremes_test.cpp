@@ -66,25 +66,20 @@ bool expectRecord(const TransformedVertex* v[3], const ViewConstants& view, cons
 // Sets up tv both ways and checks the result against the formulas: Ok (the record checked),
 // NoSamples (no record expected) or Degenerate (zero snapped area, not set up).
 SetupResult checkTriangle(const TransformedVertex (&tv)[3], const ViewConstants& view) {
-  const TransformedVertex &a = tv[0], &b = tv[1], &c = tv[2];
-  const int64_t area = (int64_t(b.sx) - a.sx) * (int64_t(c.sy) - a.sy) - (int64_t(c.sx) - a.sx) * (int64_t(b.sy) - a.sy);
+  const int64_t area = snappedArea(tv);
   if (area == 0) return SetupResult::Degenerate;
-  TriangleRecord fromTransformed, fromClipped;
-  const SetupResult r1 = setupTransformedTriangle(a, b, c, area, view, fromTransformed);
-  SetupVertex sv[3];
-  for (int i = 0; i < 3; ++i) sv[i] = SetupVertex{tv[i].sx, tv[i].sy, tv[i].px, tv[i].py, tv[i].invW, tv[i].depth, tv[i].varyings};
-  int sign = 0;
-  const SetupResult r2 = setupTriangle(sv[0], sv[1], sv[2], 0, view, sign, fromClipped);
-  EXPECT_EQ(r1, r2);
-  const TransformedVertex* ordered[3] = {&a, area > 0 ? &b : &c, area > 0 ? &c : &b};
+  SetUpBothWays s;
+  setUpBothWays(tv, area, view, s);
+  const SetupResult r1 = s.fromTransformed;
+  EXPECT_EQ(r1, s.fromClipped);
   if (r1 == SetupResult::NoSamples) {
     TriangleRecord unused;
-    EXPECT_FALSE(expectRecord(ordered, view, unused));
+    EXPECT_FALSE(expectRecord(s.ordered, view, unused));
     return r1;
   }
   EXPECT_EQ(r1, SetupResult::Ok);
-  EXPECT_TRUE(expectRecord(ordered, view, fromTransformed));
-  EXPECT_TRUE(expectRecord(ordered, view, fromClipped));
+  EXPECT_TRUE(expectRecord(s.ordered, view, s.transformed));
+  EXPECT_TRUE(expectRecord(s.ordered, view, s.clipped));
   return r1;
 }
 

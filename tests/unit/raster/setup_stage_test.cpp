@@ -52,26 +52,20 @@ TEST(SetupStage, RecordsMatchTheScalarFormulasForBothEntryPoints) {
       v.depth = 0.1 / w;
       for (int m = 0; m < VARYING_COUNT; ++m) v.varyings[m] = float(unit(rng));
     }
-    const TransformedVertex &a = tv[0], &b = tv[1], &c = tv[2];
-    const int64_t area = (int64_t(b.sx) - a.sx) * (int64_t(c.sy) - a.sy) - (int64_t(c.sx) - a.sx) * (int64_t(b.sy) - a.sy);
+    const int64_t area = snappedArea(tv);
     if (area == 0) continue;
-    TriangleRecord fromTransformed, fromClipped;
-    const SetupResult r1 = setupTransformedTriangle(a, b, c, area, view, fromTransformed);
-    SetupVertex sv[3];
-    for (int i = 0; i < 3; ++i) sv[i] = SetupVertex{tv[i].sx, tv[i].sy, tv[i].px, tv[i].py, tv[i].invW, tv[i].depth, tv[i].varyings};
-    int sign = 0;
-    const SetupResult r2 = setupTriangle(sv[0], sv[1], sv[2], 0, view, sign, fromClipped);
-    ASSERT_EQ(r1, r2);
-    EXPECT_EQ(sign, area > 0 ? 1 : -1);
-    if (r1 != SetupResult::Ok) {
-      EXPECT_EQ(r1, SetupResult::NoSamples);
+    SetUpBothWays both;
+    setUpBothWays(tv, area, view, both);
+    ASSERT_EQ(both.fromTransformed, both.fromClipped);
+    EXPECT_EQ(both.sign, area > 0 ? 1 : -1);
+    if (both.fromTransformed != SetupResult::Ok) {
+      EXPECT_EQ(both.fromTransformed, SetupResult::NoSamples);
       continue;
     }
-    const TransformedVertex* ordered[3] = {&a, area > 0 ? &b : &c, area > 0 ? &c : &b};
     SCOPED_TRACE(testing::Message() << "trial " << trial);
-    expectRecord(ordered, view, fromTransformed);
-    expectRecord(ordered, view, fromClipped);
-    EXPECT_EQ(fromTransformed.small, fromClipped.small);
+    expectRecord(both.ordered, view, both.transformed);
+    expectRecord(both.ordered, view, both.clipped);
+    EXPECT_EQ(both.transformed.small, both.clipped.small);
     ++checked;
   }
   EXPECT_GT(checked, 2000);
