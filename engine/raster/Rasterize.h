@@ -34,8 +34,9 @@ struct TileBuffers {
   std::vector<Deferred> visTriangles;
   std::vector<uint32_t> visStart, visFill;  // resolveVisibility: each list's start and end
   std::vector<uint32_t> visPixels;
-  // Per deferred triangle with few visible pixels: its shading constants in the tile (the
-  // ShadeField layout of Rasterize.cpp), read eight triangles at a time by a transpose.
+  // Per deferred triangle with visible pixels: its shading constants in the tile (the
+  // ShadeField layout of Rasterize.cpp), splat for its own groups of eight and read eight
+  // triangles at a time by a transpose for the mixed batches.
   struct alignas(32) ShadeRecord {
     float f[SHADE_RECORD_FLOATS] = {};
   };

@@ -20,6 +20,7 @@ namespace {
 // frame, and a plain store first reads each line it fills. Measured on the 2-core EPYC VM,
 // clearing 8 views' colour + depth per 64-pixel tile row: 4.2 ms plain, 1.6 ms streaming. Both
 // are followed by streamFence() before the tile counts as done. The bytes written are the same.
+
 // n 32-bit words (uint32_t or float: copied as bytes) from src to dst, or `bits` n times.
 inline void streamRow(void* dst, const void* src, size_t n) noexcept {
   char* d = static_cast<char*>(dst);
