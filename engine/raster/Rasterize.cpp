@@ -288,17 +288,26 @@ void prepareDrawInTile(const DrawState& d, const ViewConstants& view, TriangleIn
   c.colours = !c.phong && !d.shade.unlit;
 }
 
-// Bit b set when shadeLanes reads a field of block b (fields [8b, 8b + 8)).
+// Calls use(first, count) for each run of shading fields shadeLanes reads for c's draw (the
+// q planes and flip always; F_ID is the callers' own).
+template <class Use>
+void forShadedFields(const TriangleInTile& c, Use&& use) {
+  use(F_Q_TILE, 10);
+  if (c.geometry) use(F_GEOMETRY, 18);
+  if (c.uv) use(F_UV, 6);
+  if (c.colours) use(F_COLOUR, c.flatColour ? 4 : 12);
+  if (c.textured) use(F_TEXTURE, 6);
+}
+
+// Bit b set when a mixed batch needs block b of its lanes' records (fields [8b, 8b + 8)): the
+// fields shadeLanes reads and the id.
 uint32_t shadeBlocks(const TriangleInTile& c) noexcept {
   uint32_t fields[2] = {0, 0};  // bit i of the 56 fields
   auto use = [&](int first, int count) {
     for (int i = first; i < first + count; ++i) fields[i / 32] |= 1u << (i % 32);
   };
-  use(F_Q_TILE, 11);  // q planes, flip and id
-  if (c.geometry) use(F_GEOMETRY, 18);
-  if (c.uv) use(F_UV, 6);
-  if (c.colours) use(F_COLOUR, c.flatColour ? 4 : 12);
-  if (c.textured) use(F_TEXTURE, 6);
+  forShadedFields(c, use);
+  use(F_ID, 1);
   uint32_t blocks = 0;
   for (int b = 0; b < SHADE_BLOCKS; ++b)
     if ((fields[b / 4] >> (8 * (b % 4))) & 0xFFu) blocks |= 1u << b;
@@ -360,15 +369,10 @@ void prepareTriangleInTile(const TriangleRecord& t, const DrawState& d, const Ti
   alignas(32) float local[SHADE_FIELDS];
   float* f = record ? record : local;
   shadeRecord(t, tile, c, f);
-  // Only the fields shadeLanes reads.
-  auto splatFields = [&](int first, int count) {
+  // Only the fields shadeLanes reads (not F_ID: shadeVisible writes the record's id itself).
+  forShadedFields(c, [&](int first, int count) {
     for (int i = first; i < first + count; ++i) c.f[i] = splat(f[i]);
-  };
-  splatFields(F_Q_TILE, 10);  // not F_ID: shadeVisible writes the id from the record
-  if (c.geometry) splatFields(F_GEOMETRY, 18);
-  if (c.uv) splatFields(F_UV, 6);
-  if (c.colours) splatFields(F_COLOUR, c.flatColour ? 4 : 12);
-  if (c.textured) splatFields(F_TEXTURE, 6);
+  });
 }
 
 // The shading pass (several samples, blended or alpha-tested draws, coverage counts), specialized
@@ -561,15 +565,6 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
   const vf8 zLane = laneF * splat(depthDx);
   const vf8 zMin = splat(t.depthMin), zMax = splat(t.depthMax);
   const vu8 visValue = vu8{0, 0, 0, 0, 0, 0, 0, 0} + visIndex;
-  // Lane j's edge offset j * A_k in 32 bits (wrapping arithmetic: only used where it fits), and
-  // the row step: made by the paths eight lanes wide (the four-wide path steps two rows).
-  vi8 laneA[3], rowB[3];
-  auto laneSteps = [&] {
-    for (int k = 0; k < 3; ++k) {
-      laneA[k] = (vi8)((vu8)laneI * uint32_t(t.edgeA[k]));
-      rowB[k] = splati(int32_t(t.edgeB[k]));
-    }
-  };
   uint64_t fragments = 0;
   // Depth test of the covered lanes of one row at tile-local index li; returns the passing lanes.
   // whole: every lane covered (a trivially accepted full block), where all eight usually pass
@@ -637,7 +632,13 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
     tile.fragments += fragments;
     return uint32_t(fragments);
   }
-  laneSteps();
+  // Lane j's edge offset j * A_k in 32 bits (wrapping arithmetic: only used where it fits), and
+  // the row step, for the paths eight lanes wide (the four-wide path above steps two rows).
+  vi8 laneA[3], rowB[3];
+  for (int k = 0; k < 3; ++k) {
+    laneA[k] = (vi8)((vu8)laneI * uint32_t(t.edgeA[k]));
+    rowB[k] = splati(int32_t(t.edgeB[k]));
+  }
   if (t.small && r.x1 - r.x0 <= simd::LANES) {
     // At most eight pixels wide (most of a detailed model): one lane run per row across its box.
     vi8 ev[3];
@@ -938,7 +939,8 @@ void resolveVisibility(TileContext& tile) noexcept {
       const vu8 index = lane + li;
       // The first two triangles of the run without a branch on how many there are (one or two,
       // unpredictably, at the edges of larger triangles): with one, the second store has an empty
-      // mask and lands in the first's slack. Three or more (rare) loop.
+      // mask and lands in the first's slack. Three or more (rare) loop. (Written out: the same
+      // steps as one lambda ran about 1 % slower on tori-10k, pinned one-thread A/B.)
       const uint32_t k0 = v[std::countr_zero(used)];
       const uint32_t mine0 = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k0)));
       fill[k0] += uint32_t(simd::compressStore(pixels + fill[k0], index, mine0));
@@ -954,10 +956,10 @@ void resolveVisibility(TileContext& tile) noexcept {
         used &= ~mine;
       }
     }
-  // A triangle with at least eight visible pixels is shaded from its own splat constants; the
-  // pixels of smaller ones (most of a detailed model's triangles cover one to three) are batched
-  // eight at a time across the triangles of a draw, each lane with its triangle's shading
-  // record: lanes are not left idle.
+  // A triangle with at least MIXED_LIST_PIXELS visible pixels is shaded from its own splat
+  // constants; the pixels of smaller ones (most of a detailed model's triangles cover one to
+  // three) are batched eight at a time across the triangles of a draw, each lane with its
+  // triangle's shading record: lanes are not left idle.
   if (buf.shadeRecords.size() < n) buf.shadeRecords.resize(n);
   LightVectors8 lights;
   const DrawState* drawOf = nullptr;  // the draw `lights` and `mixed` were made for

@@ -489,8 +489,6 @@ private:
     unclipped(index, a, b, c, area, screenSign);
   }
 
-
-private:
   // Facing and area accepted; the record is kept when some sample is in its bounding box.
   [[gnu::always_inline]] void unclipped(uint32_t index, const TransformedVertex& a, const TransformedVertex& b, const TransformedVertex& c,
                  int64_t area, int screenSign) {
@@ -626,17 +624,19 @@ private:
     // tile. Most records lie in one tile (its corners' pixel coordinates agree above the tile bits).
     const uint32_t x0 = uint32_t(t.bounds.x0), y0 = uint32_t(t.bounds.y0);
     const uint32_t x1 = uint32_t(t.bounds.x1 - 1), y1 = uint32_t(t.bounds.y1 - 1);
-    const size_t pair = mPairCount;
-    if (((x0 ^ x1) | (y0 ^ y1)) < uint32_t(TILE_SIZE) && pair < mPairSlots) [[likely]] {
-      const uint32_t tile = y0 / TILE_SIZE * uint32_t(mTilesX) + x0 / TILE_SIZE;
-      mPairTile[pair] = tile;
-      mPairRecord[pair] = uint32_t(mRecordCount);
-      mPairCount = pair + 1;
-      ++mRecordCount;
-      ++mTileCounts[tile];
+    if (((x0 ^ x1) | (y0 ^ y1)) < uint32_t(TILE_SIZE) && mPairCount < mPairSlots) [[likely]] {
+      addPair(y0 / TILE_SIZE * uint32_t(mTilesX) + x0 / TILE_SIZE, uint32_t(mRecordCount++));
       return;
     }
     binTiles(t);
+  }
+
+  // One (tile, record) pair, counted for its tile (room is checked by the caller).
+  void addPair(uint32_t tile, uint32_t record) noexcept {
+    mPairTile[mPairCount] = tile;
+    mPairRecord[mPairCount] = record;
+    ++mPairCount;
+    ++mTileCounts[tile];
   }
 
   // finishRecord's binning for a record over several tiles (or when the pair arrays are full).
@@ -645,12 +645,7 @@ private:
     const uint32_t most = range.count();
     if (mPairCount + most > mPairSlots) growPairs(most);
     const uint32_t record = uint32_t(mRecordCount++);
-    binRecord(t, range, mView, mTilesX, [&](uint32_t tile) {
-      mPairTile[mPairCount] = tile;
-      mPairRecord[mPairCount] = record;
-      ++mPairCount;
-      ++mTileCounts[tile];
-    });
+    binRecord(t, range, mView, mTilesX, [&](uint32_t tile) { addPair(tile, record); });
   }
 
   // Room for `more` pairs past the count (doubling, so a chunk grows its arrays a few times at most).
