@@ -941,11 +941,15 @@ void resolveVisibility(TileContext& tile) noexcept {
       // unpredictably, at the edges of larger triangles): with one, the second store has an empty
       // mask and lands in the first's slack. Three or more (rare) loop. (Written out: the same
       // steps as one lambda ran about 1 % slower on tori-10k, pinned one-thread A/B.)
-      const uint32_t k0 = v[std::countr_zero(used)];
+      const int j0 = std::countr_zero(used);
+      const uint32_t k0 = v[j0];
       const uint32_t mine0 = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k0)));
       fill[k0] += uint32_t(simd::compressStore(pixels + fill[k0], index, mine0));
       used &= ~mine0;
-      const uint32_t k1 = used ? uint32_t(v[std::countr_zero(used)]) : k0;
+      // The highest lane left, or lane j0 (triangle k0) when none is: the lanes left are all
+      // above j0. (A conditional on `used` here compiles to a branch, mispredicted at half the
+      // runs of tori-10k.)
+      const uint32_t k1 = v[31 - std::countl_zero(used | 1u << j0)];
       const uint32_t mine1 = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k1))) & used;
       fill[k1] += uint32_t(simd::compressStore(pixels + fill[k1], index, mine1));
       used &= ~mine1;
