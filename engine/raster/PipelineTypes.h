@@ -70,6 +70,7 @@ struct ViewConstants {
   std::array<Vec4d, 5> eyePlanes{};
   ShadingMode mode = ShadingMode::Lit;
   bool writeSurface = false;
+  bool writeIds = false;  // the target wants primitive ids (else the tiles keep none)
   int samples = 1;
   // Largest |offset| of a sample from its pixel centre, sub-pixel units (0 for one sample).
   int32_t sampleReach = 0;

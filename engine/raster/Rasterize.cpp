@@ -263,7 +263,7 @@ void flush(const TriangleInTile& c, FragmentQueue& queue, TileContext& tile, flo
         if (samples >> s & 1u) buf.colour[size_t(s) * TILE_PIXELS + i] = packed[j];
     }
     if (samples & 1u) {
-      buf.id[i] = t.primitiveId;
+      if (tile.view->writeIds) buf.id[i] = t.primitiveId;
       if (tile.surface) writeSurface(tile, sh, j, i);
     }
   }
@@ -449,9 +449,11 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
       simd::storeu(colour, simd::selectu(pass[0], packed, simd::loadu(colour)));
       uint32_t* vis = buf.vis.data() + li;
       simd::storeu(vis, simd::selectu(pass[0], vu8{0, 0, 0, 0, 0, 0, 0, 0} + NO_VISIBLE, simd::loadu(vis)));
-      uint32_t* id = buf.id.data() + li;
-      const vu8 ids = vu8{0, 0, 0, 0, 0, 0, 0, 0} + t.primitiveId;
-      simd::storeu(id, simd::selectu(pass[0], ids, simd::loadu(id)));
+      if (tile.view->writeIds) {
+        uint32_t* id = buf.id.data() + li;
+        const vu8 ids = vu8{0, 0, 0, 0, 0, 0, 0, 0} + t.primitiveId;
+        simd::storeu(id, simd::selectu(pass[0], ids, simd::loadu(id)));
+      }
       if (tile.surface)
         for (uint32_t m = anyPass; m; m &= m - 1) {
           const int j = std::countr_zero(m);
@@ -579,7 +581,9 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
       simd::store(at, z);
       simd::storeu(vis + li, visValue);
       fragments += simd::LANES;
-    } else if (b) {
+    } else {
+      // Stored whether or not a lane passed (then the same values): whether one does is
+      // unpredictable at a triangle's edges, and a mispredicted branch costs more.
       simd::store(at, simd::select(pass, z, stored));
       uint32_t* v = vis + li;
       simd::storeu(v, simd::selectu(pass, visValue, simd::loadu(v)));
@@ -649,7 +653,6 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
     for (int y = r.y0; y < r.y1; ++y, li += TILE_SIZE) {
       const vi8 cov = ((ev[0] | ev[1] | ev[2]) >= 0) & valid;
       for (int k = 0; k < 3; ++k) ev[k] += rowB[k];
-      if (!simd::bits(cov)) continue;
       depthRow(li, cov, float(zX + t.depth[2] * double(y - t.originY)));
     }
     tile.fragments += fragments;
@@ -678,7 +681,7 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
       for (int j = 0; j < runs; ++j) {
         const vi8 cov = ((ev[j][0] | ev[j][1] | ev[j][2]) >= 0) & valid[j];
         for (int k = 0; k < 3; ++k) ev[j][k] += rowB[k];
-        if (simd::bits(cov)) depthRow(li + size_t(j) * simd::LANES, cov, float(zX[j] + zY));
+        depthRow(li + size_t(j) * simd::LANES, cov, float(zX[j] + zY));
       }
     }
     tile.fragments += fragments;
@@ -754,10 +757,6 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
         for (int y = y0; y < y1; ++y, li += TILE_SIZE) {
           const vi8 cov = ((ev[0] | ev[1] | ev[2]) >= 0) & valid;
           for (int k = 0; k < 3; ++k) ev[k] += rowB[k];
-          if (!simd::bits(cov)) {
-            allPassed = false;
-            continue;
-          }
           allPassed &= depthRow(li, cov, float(zX + t.depth[2] * double(y - t.originY))) == 0xFFu;
         }
       } else {
@@ -821,15 +820,21 @@ void shadeVisible(const TriangleInTile& c, const uint32_t* index, int n, TileCon
   shadeLanes(c, fx, fy, active, sh);
   const vu8 packed = packSrgba8x8(sh.rgba);
   const uint32_t id = c.t->primitiveId;
-  if (n == simd::LANES && index[simd::LANES - 1] - index[0] == simd::LANES - 1) {
-    // Eight consecutive pixels: contiguous stores.
-    simd::storeu(buf.colour.data() + index[0], packed);
-    simd::storeu(buf.id.data() + index[0], vu8{0, 0, 0, 0, 0, 0, 0, 0} + id);
-  } else {
-    for (int j = 0; j < n; ++j) {
-      buf.colour[index[j]] = packed[j];
-      buf.id[index[j]] = id;
+  if (tile.view->writeIds) {
+    if (n == simd::LANES && index[simd::LANES - 1] - index[0] == simd::LANES - 1) {
+      // Eight consecutive pixels: contiguous stores.
+      simd::storeu(buf.colour.data() + index[0], packed);
+      simd::storeu(buf.id.data() + index[0], vu8{0, 0, 0, 0, 0, 0, 0, 0} + id);
+    } else {
+      for (int j = 0; j < n; ++j) {
+        buf.colour[index[j]] = packed[j];
+        buf.id[index[j]] = id;
+      }
     }
+  } else if (n == simd::LANES && index[simd::LANES - 1] - index[0] == simd::LANES - 1) {
+    simd::storeu(buf.colour.data() + index[0], packed);
+  } else {
+    for (int j = 0; j < n; ++j) buf.colour[index[j]] = packed[j];
   }
   if (tile.surface)
     for (int j = 0; j < n; ++j) writeSurface(tile, sh, j, index[j]);
@@ -900,7 +905,7 @@ void shadeMixed(TriangleInTile& c, uint32_t blocks, MixedBatch& batch, TileConte
   for (int j = 0; j < n; ++j) {
     const uint32_t i = batch.index[j];
     buf.colour[i] = packed[j];
-    buf.id[i] = ids[j];
+    if (tile.view->writeIds) buf.id[i] = ids[j];
     if (tile.surface) writeSurface(tile, sh, j, i);
   }
 }

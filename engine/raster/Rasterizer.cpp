@@ -203,6 +203,7 @@ ViewConstants makeViewConstants(const View& view) noexcept {
   c.eyePlanes = frustumPlanesInEye(Mat4d(view.clipFromEye));
   c.mode = view.mode;
   c.writeSurface = view.writeSurface && view.mode == ShadingMode::Lit;
+  c.writeIds = view.writeIds;
   const std::span<const Vec2f> pattern = samplePattern(view.samples);
   c.samples = pattern.empty() ? 1 : int(pattern.size());
   c.sampleReach = 0;

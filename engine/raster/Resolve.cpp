@@ -68,7 +68,8 @@ void clearTileBuffers(const ViewConstants& view, uint32_t clearColour, const Pix
       if (view.mode == ShadingMode::CoverageCount) std::fill_n(b.count.data() + at, w, 0u);
     }
   }
-  for (int y = 0; y < h; ++y) std::fill_n(b.id.data() + size_t(y) * TILE_SIZE, w, NO_PRIMITIVE);
+  if (view.writeIds)
+    for (int y = 0; y < h; ++y) std::fill_n(b.id.data() + size_t(y) * TILE_SIZE, w, NO_PRIMITIVE);
   // The visibility buffer is left empty by resolveVisibility; only a tile abandoned halfway
   // (never, short of a bug) would need more than the bookkeeping reset.
   b.visTriangles.clear();
