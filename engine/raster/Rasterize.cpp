@@ -873,12 +873,31 @@ inline void transpose8(const float* const rows[simd::LANES], vf8 out[simd::LANES
 constexpr uint32_t MIXED_LIST_PIXELS = 6;
 constexpr uint32_t MIXED_TAIL_PIXELS = 4;
 
-// Up to eight visible pixels of several small triangles of one draw, shaded together. Slots past
-// `count` hold earlier batches' entries (valid indices: their lanes are shaded, never stored).
+// Up to eight visible pixels of several small triangles of one draw, shaded together, and the
+// first pixels of the next batch (slots LANES.., from a triangle that filled this one). Slots
+// past `count` hold valid indices (earlier entries, or pixel 0): their lanes are shaded, never
+// stored.
 struct MixedBatch {
-  uint32_t index[simd::LANES] = {};     // tile-local pixel
-  uint32_t triangle[simd::LANES] = {};  // index into visTriangles (and shadeRecords)
+  uint32_t index[2 * simd::LANES] = {};     // tile-local pixel
+  uint32_t triangle[2 * simd::LANES] = {};  // index into visTriangles (and shadeRecords)
   int count = 0;
+
+  // Appends m (1..LANES) pixels of triangle k from `from` (LANES readable) with whole-vector
+  // copies: no per-pixel loop, whose exit after one to five pixels is unpredictable. Returns
+  // whether the batch is full (then shadeMixed, then next()).
+  bool append(const uint32_t* from, uint32_t m, uint32_t k) noexcept {
+    const vi8 keep = simd::laneIndexi() < splati(int(m));
+    simd::storeu(index + count, simd::selectu(keep, simd::loadu(from), vu8{0, 0, 0, 0, 0, 0, 0, 0}));
+    simd::storeu(triangle + count, vu8{0, 0, 0, 0, 0, 0, 0, 0} + k);
+    count += int(m);
+    return count >= simd::LANES;
+  }
+  // After a full batch was shaded: its overflow becomes the next batch.
+  void next(int overflow) noexcept {
+    simd::storeu(index, simd::loadu(index + simd::LANES));
+    simd::storeu(triangle, simd::loadu(triangle + simd::LANES));
+    count = overflow;
+  }
 };
 
 // Shades a mixed batch: c holds the draw's flags; each lane's shading fields are its triangle's
@@ -886,16 +905,19 @@ struct MixedBatch {
 // pixel's colour does not depend on which path shaded it.
 void shadeMixed(TriangleInTile& c, uint32_t blocks, MixedBatch& batch, TileContext& tile) noexcept {
   TileBuffers& buf = *tile.buffers;
-  const int n = batch.count;
-  batch.count = 0;
+  const int n = batch.count < simd::LANES ? batch.count : simd::LANES;
+  uint32_t index[simd::LANES], triangle[simd::LANES];
+  std::memcpy(index, batch.index, sizeof index);
+  std::memcpy(triangle, batch.triangle, sizeof triangle);
+  batch.next(batch.count - n);
   const TileBuffers::ShadeRecord* records = buf.shadeRecords.data();
   for (uint32_t m = blocks; m; m &= m - 1) {
     const int b = std::countr_zero(m);
     const float* at[simd::LANES];
-    for (int j = 0; j < simd::LANES; ++j) at[j] = records[batch.triangle[j]].f + simd::LANES * b;
+    for (int j = 0; j < simd::LANES; ++j) at[j] = records[triangle[j]].f + simd::LANES * b;
     transpose8(at, c.f + simd::LANES * b);
   }
-  const vi8 li = (vi8)simd::loadu(batch.index);
+  const vi8 li = (vi8)simd::loadu(index);
   const vf8 fx = __builtin_convertvector(li & (TILE_SIZE - 1), vf8);
   const vf8 fy = __builtin_convertvector(li >> std::countr_zero(unsigned(TILE_SIZE)), vf8);
   Shaded sh;
@@ -903,7 +925,7 @@ void shadeMixed(TriangleInTile& c, uint32_t blocks, MixedBatch& batch, TileConte
   const vu8 packed = packSrgba8x8(sh.rgba);
   const vu8 ids = (vu8)c.f[F_ID];
   for (int j = 0; j < n; ++j) {
-    const uint32_t i = batch.index[j];
+    const uint32_t i = index[j];
     buf.colour[i] = packed[j];
     if (tile.view->writeIds) buf.id[i] = ids[j];
     if (tile.surface) writeSurface(tile, sh, j, i);
@@ -1004,11 +1026,7 @@ void resolveVisibility(TileContext& tile) noexcept {
     } else {
       shadeRecord(t, tile, mixed, record);
     }
-    for (uint32_t i = mixedFrom; i < last; ++i) {
-      batch.index[batch.count] = pixels[i];
-      batch.triangle[batch.count] = uint32_t(k);
-      if (++batch.count == simd::LANES) shadeMixed(mixed, blocks, batch, tile);
-    }
+    if (batch.append(pixels + mixedFrom, last - mixedFrom, uint32_t(k))) shadeMixed(mixed, blocks, batch, tile);
   }
   if (batch.count) shadeMixed(mixed, blocks, batch, tile);
   buf.visTriangles.clear();
