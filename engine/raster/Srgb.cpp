@@ -48,11 +48,11 @@ std::array<int32_t, GUESS_COUNT> makeGuesses() {
 
 const std::array<int32_t, GUESS_COUNT> GUESSES = makeGuesses();
 
-// The eight-lane encoder's single table: per bucket, the guess (low 8 bits) and where in the
-// bucket the next threshold lies, as the low 23 - MANTISSA_BITS bits of its float (bits 8..24;
-// 1 << (23 - MANTISSA_BITS) when it lies beyond the bucket). For positive floats x >= t exactly
-// when bits(x) >= bits(t), so comparing the low bits inside the bucket is the threshold test:
-// one gather per channel instead of two.
+// The eight-lane encoder's single table: per bucket, the guess plus one (low CODE_BITS bits: up
+// to 256) and where in the bucket the next threshold lies, as the low 23 - MANTISSA_BITS bits of
+// its float (the bits above; 1 << (23 - MANTISSA_BITS) when it lies beyond the bucket). For
+// positive floats x >= t exactly when bits(x) >= bits(t), so comparing the low bits inside the
+// bucket is the threshold test: one gather per channel instead of two.
 using srgb_detail::IN_BUCKET_BITS;
 
 std::array<int32_t, GUESS_COUNT> makeEncodeTable() {
@@ -61,7 +61,7 @@ std::array<int32_t, GUESS_COUNT> makeEncodeTable() {
     const uint32_t lower = LOWEST_BITS + (uint32_t(i) << IN_BUCKET_BITS);
     const uint32_t next = std::bit_cast<uint32_t>(THRESHOLDS[size_t(GUESSES[i])]);  // > lower
     const uint32_t offset = next - lower < (1u << IN_BUCKET_BITS) ? next - lower : (1u << IN_BUCKET_BITS);
-    e[i] = GUESSES[i] | int32_t(offset << 8);
+    e[i] = (GUESSES[i] + 1) | int32_t(offset << srgb_detail::CODE_BITS);
   }
   return e;
 }

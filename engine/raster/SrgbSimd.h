@@ -24,20 +24,22 @@ inline constexpr uint32_t LOWEST_BITS = 114u << 23;  // 2^-13
 inline constexpr uint32_t ONE_BITS = 127u << 23;     // 1.0f
 inline constexpr size_t GUESS_COUNT = (ONE_BITS - LOWEST_BITS) >> IN_BUCKET_BITS;
 
-// Per bucket: the code at its lower end (low 8 bits) and where in the bucket the next
-// threshold lies (bits 8..24), Srgb.cpp.
+// Per bucket: one more than the code at its lower end (low CODE_BITS bits) and where in the
+// bucket the next threshold lies (the bits above), Srgb.cpp.
+inline constexpr int CODE_BITS = 9;
 extern const std::array<int32_t, GUESS_COUNT> ENCODE;
 
+// Out-of-range inputs are clamped into the table's range first, where they encode as the
+// scalar function does: below 2^-13 (negative, NaN: vmax keeps the bound) to 2^-13, code 0;
+// 1 and above to the float below 1, code 255. No range masks or selects after the lookup.
 inline simd::vi8 encode8(simd::vf8 x) noexcept {
   using simd::splat;
-  using simd::splati;
   using simd::vi8;
+  const simd::vf8 clamped = simd::vmin(simd::vmax(x, splat(std::bit_cast<float>(LOWEST_BITS))),
+                                       splat(std::bit_cast<float>(ONE_BITS - 1)));
   vi8 bitsX;
-  std::memcpy(&bitsX, &x, sizeof bitsX);
-  const vi8 inRange = (x >= splat(std::bit_cast<float>(LOWEST_BITS))) & (x < splat(1.0f));
-  // Unsigned: lanes out of range (negative floats among them) would overflow; they are replaced.
-  const vi8 raw = (vi8)(((simd::vu8)bitsX - LOWEST_BITS) >> IN_BUCKET_BITS);
-  const vi8 index = inRange ? raw : splati(0);
+  std::memcpy(&bitsX, &clamped, sizeof bitsX);
+  const vi8 index = (bitsX - int32_t(LOWEST_BITS)) >> IN_BUCKET_BITS;  // >= 0: no sign bits shifted in
   vi8 entry;
 #if defined(__AVX2__)
   entry = (vi8)_mm256_i32gather_epi32(ENCODE.data(), (__m256i)index, 4);
@@ -45,8 +47,8 @@ inline simd::vi8 encode8(simd::vf8 x) noexcept {
   for (int j = 0; j < simd::LANES; ++j) entry[j] = ENCODE[size_t(index[j])];
 #endif
   const vi8 inBucket = bitsX & ((1 << IN_BUCKET_BITS) - 1);
-  const vi8 code = (entry & 255) + ((inBucket >= (entry >> 8)) & 1);
-  return inRange ? code : ((x >= splat(1.0f)) & 255);
+  // (code + 1) - 1 while the next threshold is above x (the comparison is -1 or 0).
+  return (entry & ((1 << CODE_BITS) - 1)) + ((entry >> CODE_BITS) > inBucket);
 }
 
 }  // namespace srgb_detail
