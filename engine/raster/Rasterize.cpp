@@ -951,7 +951,8 @@ void resolveVisibility(TileContext& tile) noexcept {
   const int w = tile.rect.x1 - tile.rect.x0, h = tile.rect.y1 - tile.rect.y0;
   const vu8 none = vu8{0, 0, 0, 0, 0, 0, 0, 0} + NO_VISIBLE;
   buf.visFill.assign(buf.visStart.begin(), buf.visStart.end() - 1);
-  buf.visPixels.resize(buf.visStart[n]);
+  // Grown, never shrunk: resizing up again would zero-fill the lists' storage every tile.
+  if (buf.visPixels.size() < buf.visStart[n]) buf.visPixels.resize(buf.visStart[n]);
   uint32_t* pixels = buf.visPixels.data();
   uint32_t* fill = buf.visFill.data();
   const vu8 lane = (vu8)simd::laneIndexi();
