@@ -542,6 +542,60 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
 // frame, engine: 106.8M blocks only, 104.6M at 16, 104.2M at 24, 104.0M at 32.)
 constexpr int NARROW_RUN_PX = 24;
 
+// The deferred pass for a small triangle at most four pixels wide in the tile (slivers of a
+// detailed model: cylinder sides; most of a million-triangle mesh): two rows per vector, lanes
+// 0-3 in row y and 4-7 in row y + 1, half the row steps. Its own function: the other paths'
+// set-up (and the stack frame they need) is not paid by these, the commonest calls. The sample
+// is the pixel centre (the deferred pass runs at one sample: samplePattern(1) is the centre).
+uint32_t rasterizeDeferredQuarter(const TriangleRecord& t, TileContext& tile, const PixelRect& r,
+                                  uint32_t visIndex) noexcept {
+  TileBuffers& buf = *tile.buffers;
+  float* const depth = buf.depth.data();
+  uint32_t* const vis = buf.vis.data();
+  const vi8 laneI = simd::laneIndexi();
+  const vi8 column = laneI & 3, rowOfLane = laneI >> 2;
+  const vf8 columnF = __builtin_convertvector(column, vf8), rowF = __builtin_convertvector(rowOfLane, vf8);
+  vi8 ev[3], step2[3];
+  for (int k = 0; k < 3; ++k) {
+    const int64_t e = t.edgeC[k] + int64_t(r.x0 - t.originX) * t.edgeA[k] + int64_t(r.y0 - t.originY) * t.edgeB[k];
+    ev[k] = splati(int32_t(e)) + column * int32_t(t.edgeA[k]) + rowOfLane * int32_t(t.edgeB[k]);
+    step2[k] = splati(int32_t(2 * t.edgeB[k]));
+  }
+  const vi8 inColumns = column < splati(r.x1 - r.x0);
+  const vf8 zStep = columnF * splat(float(t.depth[1])) + rowF * splat(float(t.depth[2]));
+  const double zX = t.depth[0] + t.depth[1] * double(r.x0 - t.originX);
+  const vf8 zMin = splat(t.depthMin), zMax = splat(t.depthMax);
+  const vu8 visValue = vu8{0, 0, 0, 0, 0, 0, 0, 0} + visIndex;
+  uint64_t fragments = 0;
+  for (int y = r.y0; y < r.y1; y += 2) {
+    const bool second = y + 1 < r.y1;
+    const vi8 valid = inColumns & (second ? splati(-1) : (rowOfLane == 0));
+    const vi8 cov = ((ev[0] | ev[1] | ev[2]) >= 0) & valid;
+    for (int k = 0; k < 3; ++k) ev[k] += step2[k];
+    if (!simd::bits(cov)) continue;
+    const size_t li = size_t(y - tile.rect.y0) * TILE_SIZE + size_t(r.x0 - tile.rect.x0);
+    const float zRow = float(zX + t.depth[2] * double(y - t.originY));
+    // (+0: the centre's depth offset, as in the other paths.)
+    const vf8 z = simd::vmin(simd::vmax(splat(zRow) + zStep + splat(0.0f), zMin), zMax);
+    // Two rows of four: gather the halves, test, write them back.
+    // (Without a second row, lanes 4-7 read +inf depths: they never pass, and are not stored.)
+    static constexpr float NO_ROW[4] = {INFINITY, INFINITY, INFINITY, INFINITY};
+    float* d0 = depth + li;
+    float* d1 = second ? d0 + TILE_SIZE : nullptr;
+    const vf8 stored = simd::joinHalves(d0, d1 ? d1 : NO_ROW);
+    const vi8 pass = cov & (z > stored);
+    const uint32_t passBits = simd::bits(pass);
+    if (!passBits) continue;
+    simd::splitHalves(simd::select(pass, z, stored), d0, d1);
+    uint32_t* v0 = vis + li;
+    uint32_t* v1 = d1 ? v0 + TILE_SIZE : nullptr;
+    simd::splitHalves(simd::selectu(pass, visValue, simd::joinHalves(v0, v1 ? v1 : v0)), v0, v1);
+    fragments += uint64_t(std::popcount(passBits));
+  }
+  tile.fragments += fragments;
+  return uint32_t(fragments);
+}
+
 // The deferred raster pass (one sample, opaque draws, lit): coverage and the depth test only,
 // the nearest triangle's index into the visibility buffer; the tile's visible pixels are shaded
 // once each when the tile is finished (resolveVisibility). Edge values run in 32-bit lanes
@@ -550,6 +604,7 @@ constexpr int NARROW_RUN_PX = 24;
 // the depth test (a bound on how many stay visible).
 uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const PixelRect& r, uint32_t visIndex) noexcept {
   const ViewConstants& view = *tile.view;
+  if (t.small && r.x1 - r.x0 <= simd::LANES / 2 && view.sampleReach == 0) return rasterizeDeferredQuarter(t, tile, r, visIndex);
   TileBuffers& buf = *tile.buffers;
   float* const depth = buf.depth.data();
   uint32_t* const vis = buf.vis.data();
@@ -595,47 +650,6 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
     return t.edgeC[k] + int64_t(x - t.originX) * t.edgeA[k] + int64_t(y - t.originY) * t.edgeB[k];
   };
 
-  if (t.small && r.x1 - r.x0 <= simd::LANES / 2) {
-    // At most four pixels wide (slivers of a detailed model: cylinder sides): two rows per
-    // vector, lanes 0-3 in row y and 4-7 in row y + 1: half the row steps.
-    const vi8 column = laneI & 3, rowOfLane = laneI >> 2;
-    const vf8 columnF = __builtin_convertvector(column, vf8), rowF = __builtin_convertvector(rowOfLane, vf8);
-    vi8 ev[3], step2[3];
-    for (int k = 0; k < 3; ++k) {
-      ev[k] = splati(int32_t(edgeAt(r.x0, r.y0, k) + sampleOffset[k])) + column * int32_t(t.edgeA[k]) +
-              rowOfLane * int32_t(t.edgeB[k]);
-      step2[k] = splati(int32_t(2 * t.edgeB[k]));
-    }
-    const vi8 inColumns = column < splati(r.x1 - r.x0);
-    const vf8 zStep = columnF * splat(depthDx) + rowF * splat(float(t.depth[2]));
-    const double zX = t.depth[0] + t.depth[1] * double(r.x0 - t.originX);
-    for (int y = r.y0; y < r.y1; y += 2) {
-      const bool second = y + 1 < r.y1;
-      const vi8 valid = inColumns & (second ? splati(-1) : (rowOfLane == 0));
-      const vi8 cov = ((ev[0] | ev[1] | ev[2]) >= 0) & valid;
-      for (int k = 0; k < 3; ++k) ev[k] += step2[k];
-      if (!simd::bits(cov)) continue;
-      const size_t li = size_t(y - tile.rect.y0) * TILE_SIZE + size_t(r.x0 - tile.rect.x0);
-      const float zRow = float(zX + t.depth[2] * double(y - t.originY));
-      const vf8 z = simd::vmin(simd::vmax(splat(zRow) + zStep + depthOffset, zMin), zMax);
-      // Two rows of four: gather the halves, test, write them back.
-      // (Without a second row, lanes 4-7 read +inf depths: they never pass, and are not stored.)
-      static constexpr float NO_ROW[4] = {INFINITY, INFINITY, INFINITY, INFINITY};
-      float* d0 = depth + li;
-      float* d1 = second ? d0 + TILE_SIZE : nullptr;
-      const vf8 stored = simd::joinHalves(d0, d1 ? d1 : NO_ROW);
-      const vi8 pass = cov & (z > stored);
-      const uint32_t passBits = simd::bits(pass);
-      if (!passBits) continue;
-      simd::splitHalves(simd::select(pass, z, stored), d0, d1);
-      uint32_t* v0 = vis + li;
-      uint32_t* v1 = d1 ? v0 + TILE_SIZE : nullptr;
-      simd::splitHalves(simd::selectu(pass, visValue, simd::joinHalves(v0, v1 ? v1 : v0)), v0, v1);
-      fragments += uint64_t(std::popcount(passBits));
-    }
-    tile.fragments += fragments;
-    return uint32_t(fragments);
-  }
   // Lane j's edge offset j * A_k in 32 bits (wrapping arithmetic: only used where it fits), and
   // the row step, for the paths eight lanes wide (the four-wide path above steps two rows).
   vi8 laneA[3], rowB[3];
