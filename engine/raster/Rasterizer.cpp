@@ -421,6 +421,15 @@ template <class Emit>
 #endif
 }
 
+// A view's transformed vertices (tens of MB for a dense mesh, written by the transform phase)
+// are mostly out of the caches when set-up reads them through the index list: the triangle
+// loop asks for the vertices of the triangle this many ahead. (tori-1m, one thread: the
+// front end 21.7 -> 20.5 ms per frame; 8 and 32 measured alike.)
+constexpr uint32_t VERTEX_PREFETCH_TRIANGLES = 16;
+// Record slots are fresh memory each frame (a view's records are 100+ MB on tori-1m): each kept
+// record asks for ownership of the slot this many records ahead, so its stores do not wait for
+// the lines (tori-1m front end a further 20.5 -> 19.3 ms; 2 ahead was slower, 8 and 16 alike).
+constexpr size_t RECORD_PREFETCH_AHEAD = 4;
 // Record slots a chunk adds at a time (96 KB).
 constexpr size_t RECORD_SLOTS_GROWTH = 256;
 
@@ -449,7 +458,19 @@ public:
     // machine, an AMD Zen 5: tori-1m's front end 24.6 ms against 21.9 ms per frame on one thread;
     // its gathers are slow. The scalar loop stays.)
     const uint32_t* idx = mDraw.indices + 3 * size_t(index);
-    for (; index < first + count; ++index, idx += 3) one(index, idx, rejected);
+    const uint32_t end = first + count;
+    if (count > VERTEX_PREFETCH_TRIANGLES)
+      for (; index < end - VERTEX_PREFETCH_TRIANGLES; ++index, idx += 3) {
+        // Both lines a vertex may straddle (80 bytes); the draw's indices were checked.
+        const uint32_t* ahead = idx + 3 * VERTEX_PREFETCH_TRIANGLES;
+        for (int k = 0; k < 3; ++k) {
+          const char* v = reinterpret_cast<const char*>(mVertices + ahead[k]);
+          __builtin_prefetch(v);
+          __builtin_prefetch(v + sizeof(TransformedVertex) - 1);
+        }
+        one(index, idx, rejected);
+      }
+    for (; index < end; ++index, idx += 3) one(index, idx, rejected);
     putCursor();
     mStats.trianglesOutside += rejected.outside;
     mStats.trianglesDegenerate += rejected.degenerate;
@@ -621,6 +642,11 @@ private:
       lightTriangle(mState, t);
     else
       t.colour[0] = t.colour[1] = t.colour[2] = Vec4f(0.0f);  // unread; not left from an earlier record
+    {
+      // (An address, not a pointer: the slot may lie past the chunk's storage; prefetches do not fault.)
+      const uintptr_t ahead = reinterpret_cast<uintptr_t>(&t) + RECORD_PREFETCH_AHEAD * sizeof(TriangleRecord);
+      for (size_t line = 0; line < sizeof(TriangleRecord); line += 64) __builtin_prefetch(reinterpret_cast<const void*>(ahead + line), 1);
+    }
     // Binned while the record is in the cache: (tile, record) pairs in record order, counted per
     // tile. Most records lie in one tile (its corners' pixel coordinates agree above the tile bits).
     const uint32_t x0 = uint32_t(t.bounds.x0), y0 = uint32_t(t.bounds.y0);
