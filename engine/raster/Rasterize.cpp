@@ -34,24 +34,27 @@ int64_t absI(int64_t a) noexcept { return a < 0 ? -a : a; }
 // A triangle's shading constants in a tile, as floats at fixed places: the layout of a shading
 // record (one per triangle, lanes gathered from eight of them by a transpose) and of the
 // eight-lane splats of TriangleInTile. Blocks of eight fields are loaded together.
+// Perspective-correct interpolation by planes: with q_k the triangle's vertex weights over w
+// (linear in the pixel position), a varying is N / D where D = sum q_k and N = sum q_k a_k are
+// linear too. Each is stored as its value at the tile origin's pixel centre and its x and y
+// slopes (made in double from the record's q planes, rounded once), so a pixel costs two
+// multiply-adds per varying and one division for all of them.
 enum ShadeField : int {
-  F_Q_TILE = 0,    // 3: q_k at the tile origin pixel centre (from double)
-  F_Q_DX = 3,      // 3: d q_k / dx
-  F_Q_DY = 6,      // 3: d q_k / dy
-  F_FLIP = 9,      // -1 for a back face (its normals are flipped to the rendered side), else 1
-  F_ID = 10,       // the primitive id (its bits; records only: shadeMixed writes it per lane)
-  F_GEOMETRY = 11, // vertex k's eye position and normal (VARYING_EYE_POSITION .. +5) at 11 + 6k
-  F_UV = 29,       // vertex k's uv at 29 + 2k
-  F_COLOUR = 35,   // vertex k's colour (Gouraud; Flat: k = 0) at 35 + 4k
-  F_TEXTURE = 47,  // N = sum q_k u_k is linear: dN_u/dx, dN_u/dy, dN_v/dx, dN_v/dy, dD/dx, dD/dy
-  SHADE_FIELDS = 56  // seven blocks of eight
+  F_D = 0,         // 3: D at the tile origin pixel centre, dD/dx, dD/dy
+  F_FLIP = 3,      // -1 for a back face (its normals are flipped to the rendered side), else 1
+  F_ID = 4,        // the primitive id (its bits; records only: shadeMixed writes it per lane)
+  F_GEOMETRY = 5,  // the N planes of eye position and normal (VARYING_EYE_POSITION .. +5) at 5 + 3m
+  F_UV = 23,       // the N planes of u and v at 23 + 3m (their slopes also give the texture LOD)
+  F_COLOUR = 29,   // Gouraud: the N planes of r, g, b, a at 29 + 3c; Flat: the colour at 29 + c
+  SHADE_FIELDS = 56  // seven blocks of eight (41 used)
 };
 static_assert(SHADE_FIELDS == SHADE_RECORD_FLOATS && SHADE_FIELDS % simd::LANES == 0, "record layout");
 static_assert(VARYING_EYE_POSITION == 0 && VARYING_EYE_NORMAL == 3 && VARYING_UV == 6, "field layout");
 constexpr int SHADE_BLOCKS = SHADE_FIELDS / simd::LANES;
 
-constexpr int varyingField(int k, int m) noexcept {
-  return m < VARYING_UV ? F_GEOMETRY + 6 * k + m : F_UV + 2 * k + (m - VARYING_UV);
+// The plane (value at the tile origin, x slope, y slope) of varying m (geometry, then uv).
+constexpr int varyingPlane(int m) noexcept {
+  return m < VARYING_UV ? F_GEOMETRY + 3 * m : F_UV + 3 * (m - VARYING_UV);
 }
 
 // Per (triangle, tile): constants of the row loop.
@@ -115,19 +118,12 @@ void writeSurface(const TileContext& tile, const Shaded& sh, int j, size_t i) no
 __attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, vf8 fx, vf8 fy, uint32_t active,
                                                      Shaded& out) noexcept {
   const DrawState& d = *c.d;
-  vf8 q[3];
-  for (int k = 0; k < 3; ++k) q[k] = simd::vmax(c.f[F_Q_TILE + k] + fx * c.f[F_Q_DX + k] + fy * c.f[F_Q_DY + k], splat(0.0f));
-  vf8 sum = q[0] + q[1] + q[2];
-  const vi8 degenerate = !(sum > splat(0.0f));
-  if (simd::bits(degenerate)) {  // rare (pixels on a degenerate plane): equal weights there
-    for (int k = 0; k < 3; ++k) q[k] = simd::select(degenerate, splat(1.0f), q[k]);
-    sum = simd::select(degenerate, splat(3.0f), sum);
-  }
-  const vf8 inv = splat(1.0f) / sum;
-  const vf8 b[3] = {q[0] * inv, q[1] * inv, q[2] * inv};
-  auto varying = [&](int m) {
-    return b[0] * c.f[varyingField(0, m)] + b[1] * c.f[varyingField(1, m)] + b[2] * c.f[varyingField(2, m)];
-  };
+  auto plane = [&](int f) { return c.f[f] + fx * c.f[f + 1] + fy * c.f[f + 2]; };
+  // 1 / D, or 0 where D is not positive (pixels on a degenerate plane, where the weights are
+  // meaningless): the varyings are 0 there, whose zero normal faces the eye below.
+  const vf8 sum = plane(F_D);
+  const vf8 inv = simd::select(sum > splat(0.0f), splat(1.0f) / sum, splat(0.0f));
+  auto varying = [&](int m) { return plane(varyingPlane(m)) * inv; };
   const bool needGeometry = (c.phong && !d.shade.unlit) || c.view->writeSurface;
   if (needGeometry) {
     for (int i = 0; i < 3; ++i) out.position[i] = varying(VARYING_EYE_POSITION + i);
@@ -155,12 +151,14 @@ __attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, v
   vf8 texel[4] = {splat(1.0f), splat(1.0f), splat(1.0f), splat(1.0f)};
   if (c.textured) {
     const TextureView& tex = *d.shade.texture;
-    const vf8 invSum = inv;
-    const vf8* g = c.f + F_TEXTURE;
-    const vf8 dudx = (g[0] - out.uv[0] * g[4]) * invSum;
-    const vf8 dudy = (g[1] - out.uv[0] * g[5]) * invSum;
-    const vf8 dvdx = (g[2] - out.uv[1] * g[4]) * invSum;
-    const vf8 dvdy = (g[3] - out.uv[1] * g[5]) * invSum;
+    // d(N/D)/dx = (dN/dx - (N/D) dD/dx) / D.
+    const vf8* gu = c.f + varyingPlane(VARYING_UV);
+    const vf8* gv = c.f + varyingPlane(VARYING_UV + 1);
+    const vf8* gd = c.f + F_D;
+    const vf8 dudx = (gu[1] - out.uv[0] * gd[1]) * inv;
+    const vf8 dudy = (gu[2] - out.uv[0] * gd[2]) * inv;
+    const vf8 dvdx = (gv[1] - out.uv[1] * gd[1]) * inv;
+    const vf8 dvdy = (gv[2] - out.uv[1] * gd[2]) * inv;
     for (uint32_t m = active; m; m &= m - 1) {
       const int j = std::countr_zero(m);
       const float lod = textureLod(tex, dudx[j], dvdx[j], dudy[j], dvdy[j]);
@@ -183,8 +181,7 @@ __attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, v
   } else if (c.flatColour) {
     for (int i = 0; i < 4; ++i) out.rgba[i] = c.f[F_COLOUR + i] * texel[i];
   } else {
-    for (int i = 0; i < 4; ++i)
-      out.rgba[i] = (b[0] * c.f[F_COLOUR + i] + b[1] * c.f[F_COLOUR + 4 + i] + b[2] * c.f[F_COLOUR + 8 + i]) * texel[i];
+    for (int i = 0; i < 4; ++i) out.rgba[i] = plane(F_COLOUR + 3 * i) * inv * texel[i];
   }
 }
 
@@ -289,14 +286,13 @@ void prepareDrawInTile(const DrawState& d, const ViewConstants& view, TriangleIn
 }
 
 // Calls use(first, count) for each run of shading fields shadeLanes reads for c's draw (the
-// q planes and flip always; F_ID is the callers' own).
+// D plane and flip always; F_ID is the callers' own).
 template <class Use>
 void forShadedFields(const TriangleInTile& c, Use&& use) {
-  use(F_Q_TILE, 10);
+  use(F_D, 4);
   if (c.geometry) use(F_GEOMETRY, 18);
   if (c.uv) use(F_UV, 6);
   if (c.colours) use(F_COLOUR, c.flatColour ? 4 : 12);
-  if (c.textured) use(F_TEXTURE, 6);
 }
 
 // Bit b set when a mixed batch needs block b of its lanes' records (fields [8b, 8b + 8)): the
@@ -317,31 +313,36 @@ uint32_t shadeBlocks(const TriangleInTile& c) noexcept {
 // A triangle's shading fields in the tile (those c's draw reads; the rest are left as they are).
 void shadeRecord(const TriangleRecord& t, const TileContext& tile, const TriangleInTile& c, float* f) noexcept {
   const double tx = double(tile.rect.x0 - t.originX), ty = double(tile.rect.y0 - t.originY);
+  // q_k at the tile origin and its slopes, in double; a plane of sum q_k a_k rounded once.
+  double q[3][3];
   for (int k = 0; k < 3; ++k) {
-    f[F_Q_DX + k] = float(t.q[k][1]);
-    f[F_Q_TILE + k] = float(t.q[k][0] + t.q[k][1] * tx + t.q[k][2] * ty);
-    f[F_Q_DY + k] = float(t.q[k][2]);
+    q[k][0] = t.q[k][0] + t.q[k][1] * tx + t.q[k][2] * ty;
+    q[k][1] = t.q[k][1];
+    q[k][2] = t.q[k][2];
   }
+  auto plane = [&](float* out, const float a[3]) {
+    for (int i = 0; i < 3; ++i) out[i] = float(q[0][i] * a[0] + q[1][i] * a[1] + q[2][i] * a[2]);
+  };
+  const float ones[3] = {1.0f, 1.0f, 1.0f};
+  plane(f + F_D, ones);
   f[F_FLIP] = t.backFacing ? -1.0f : 1.0f;
   f[F_ID] = std::bit_cast<float>(t.primitiveId);
-  // Copied as bytes: position and normal, uv and colour are contiguous in both layouts.
-  static_assert(varyingField(1, 0) == varyingField(0, 0) + 6 && varyingField(0, VARYING_UV + 1) == varyingField(0, VARYING_UV) + 1);
-  for (int k = 0; k < 3; ++k) {
-    if (c.geometry) std::memcpy(f + varyingField(k, VARYING_EYE_POSITION), &t.varyings[k][VARYING_EYE_POSITION], 6 * sizeof(float));
-    if (c.uv) std::memcpy(f + varyingField(k, VARYING_UV), &t.varyings[k][VARYING_UV], 2 * sizeof(float));
-    if (c.colours && (k == 0 || !c.flatColour)) std::memcpy(f + F_COLOUR + 4 * k, &t.colour[k], 4 * sizeof(float));
-  }
-  if (c.textured) {
-    float* g = f + F_TEXTURE;
-    for (int i = 0; i < 6; ++i) g[i] = 0.0f;
-    for (int k = 0; k < 3; ++k) {
-      const float u = t.varyings[k][VARYING_UV], v = t.varyings[k][VARYING_UV + 1];
-      g[0] += float(t.q[k][1]) * u;
-      g[1] += float(t.q[k][2]) * u;
-      g[2] += float(t.q[k][1]) * v;
-      g[3] += float(t.q[k][2]) * v;
-      g[4] += float(t.q[k][1]);
-      g[5] += float(t.q[k][2]);
+  auto varyingPlaneOf = [&](int m) {
+    const float a[3] = {t.varyings[0][m], t.varyings[1][m], t.varyings[2][m]};
+    plane(f + varyingPlane(m), a);
+  };
+  if (c.geometry)
+    for (int m = VARYING_EYE_POSITION; m < VARYING_EYE_NORMAL + 3; ++m) varyingPlaneOf(m);
+  if (c.uv)
+    for (int m = VARYING_UV; m < VARYING_UV + 2; ++m) varyingPlaneOf(m);
+  if (c.colours) {
+    if (c.flatColour) {
+      std::memcpy(f + F_COLOUR, &t.colour[0], 4 * sizeof(float));
+    } else {
+      for (int i = 0; i < 4; ++i) {
+        const float a[3] = {t.colour[0][i], t.colour[1][i], t.colour[2][i]};
+        plane(f + F_COLOUR + 3 * i, a);
+      }
     }
   }
 }
