@@ -101,19 +101,25 @@ __attribute__((always_inline)) inline void lightSurface8(const ShadeContext& s, 
   vf8 rgb[3] = {base[0] * lv.ambient[0], base[1] * lv.ambient[1], base[2] * lv.ambient[2]};
   const vf8 pLen = simd::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
   const vi8 pOk = pLen > splat(0.0f);
-  const vf8 wLen = simd::select(pOk, pLen, splat(1.0f));
-  const vf8 w[3] = {simd::select(pOk, -p[0], splat(0.0f)), simd::select(pOk, -p[1], splat(0.0f)),
-                    simd::select(pOk, -p[2], splat(1.0f))};
+  // The selects only where a lane is at the eye (rare): elsewhere they would pick pLen and -p.
+  vf8 wLen = pLen, w[3] = {-p[0], -p[1], -p[2]};
+  if (simd::bits(pOk) != 0xFFu) [[unlikely]] {
+    wLen = simd::select(pOk, pLen, splat(1.0f));
+    w[0] = simd::select(pOk, w[0], splat(0.0f));
+    w[1] = simd::select(pOk, w[1], splat(0.0f));
+    w[2] = simd::select(pOk, w[2], splat(1.0f));
+  }
   if (s.hasDirectional)
     shade_detail::addLight8(n, w, wLen, lv.directionalTowards, lv.directionalColour, base, s, lv.specular, rgb);
   if (s.hasPoint) {
     const vf8 toLight[3] = {lv.pointPosition[0] - p[0], lv.pointPosition[1] - p[1], lv.pointPosition[2] - p[2]};
     const vf8 d2 = toLight[0] * toLight[0] + toLight[1] * toLight[1] + toLight[2] * toLight[2];
     const vi8 ok = d2 > splat(0.0f);
-    const vf8 safeD2 = simd::select(ok, d2, splat(1.0f));
+    const bool allOk = simd::bits(ok) == 0xFFu;  // (else a lane is at the light: rare)
+    const vf8 safeD2 = allOk ? d2 : simd::select(ok, d2, splat(1.0f));
     const vf8 invD = splat(1.0f) / simd::sqrt(safeD2);
     const vf8 l[3] = {toLight[0] * invD, toLight[1] * invD, toLight[2] * invD};
-    const vf8 atten = simd::select(ok, invD * invD, splat(0.0f));
+    const vf8 atten = allOk ? invD * invD : simd::select(ok, invD * invD, splat(0.0f));
     const vf8 radiance[3] = {lv.pointColour[0] * atten, lv.pointColour[1] * atten, lv.pointColour[2] * atten};
     shade_detail::addLight8(n, w, wLen, l, radiance, base, s, lv.specular, rgb);
   }
