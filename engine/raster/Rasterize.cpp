@@ -65,6 +65,9 @@ struct TriangleInTile {
   int samples;
   bool coverage, blend, mask, textured, phong, flatColour;
   bool geometry, uv, colours;  // which shading fields shadeLanes reads
+  // Every pixel's alpha is the draw's base alpha (lit or unlit, untextured): packed once.
+  bool drawAlpha;
+  uint32_t drawAlphaBits;
   int32_t sampleOffset[3][MAX_SAMPLES];  // edge change from the centre to sample s (fits: |.| < 2^31)
   float depthOffset[MAX_SAMPLES];        // depth change from the centre to sample s
   float depthDx;
@@ -131,9 +134,11 @@ __attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, v
     for (int i = 0; i < 3; ++i) n[i] = varying(VARYING_EYE_NORMAL + i);
     const vf8 len = simd::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     const vi8 ok = (len > splat(0.0f)) & (len < splat(INFINITY));
-    const vf8 scale = c.f[F_FLIP] / simd::select(ok, len, splat(1.0f));
+    // (The guarded division only where an active lane needs it: rare.)
+    const bool allOk = (simd::bits(ok) & active) == active;
+    const vf8 scale = c.f[F_FLIP] / (allOk ? len : simd::select(ok, len, splat(1.0f)));
     for (int i = 0; i < 3; ++i) out.normal[i] = n[i] * scale;
-    if ((simd::bits(ok) & active) != active) {
+    if (!allOk) [[unlikely]] {
       // A zero or non-finite normal faces the eye instead.
       const vf8 pLen = simd::sqrt(out.position[0] * out.position[0] + out.position[1] * out.position[1] +
                                   out.position[2] * out.position[2]);
@@ -283,6 +288,13 @@ void prepareDrawInTile(const DrawState& d, const ViewConstants& view, TriangleIn
   c.geometry = (c.phong && !d.shade.unlit) || view.writeSurface;
   c.uv = c.textured || view.writeSurface;
   c.colours = !c.phong && !d.shade.unlit;
+  c.drawAlpha = !c.textured && (c.phong || d.shade.unlit);
+  c.drawAlphaBits = packedAlpha(d.shade.baseColour.a);
+}
+
+// The packed colours of shaded lanes (packSrgba8x8; the draw's alpha bits where it has one).
+inline vu8 packShaded(const TriangleInTile& c, const vf8 rgba[4]) noexcept {
+  return c.drawAlpha ? packSrgb8x8(rgba, c.drawAlphaBits) : packSrgba8x8(rgba);
 }
 
 // Calls use(first, count) for each run of shading fields shadeLanes reads for c's draw (the
@@ -833,7 +845,7 @@ void shadeVisible(const TriangleInTile& c, const uint32_t* index, int n, TileCon
   const uint32_t active = (1u << n) - 1u;
   Shaded sh;
   shadeLanes(c, fx, fy, active, sh);
-  const vu8 packed = packSrgba8x8(sh.rgba);
+  const vu8 packed = packShaded(c, sh.rgba);
   const uint32_t id = c.t->primitiveId;
   if (tile.view->writeIds) {
     if (n == simd::LANES && index[simd::LANES - 1] - index[0] == simd::LANES - 1) {
@@ -937,7 +949,7 @@ void shadeMixed(TriangleInTile& c, uint32_t blocks, MixedBatch& batch, TileConte
   const vf8 fy = __builtin_convertvector(li >> std::countr_zero(unsigned(TILE_SIZE)), vf8);
   Shaded sh;
   shadeLanes(c, fx, fy, (1u << n) - 1u, sh);
-  const vu8 packed = packSrgba8x8(sh.rgba);
+  const vu8 packed = packShaded(c, sh.rgba);
   const vu8 ids = (vu8)c.f[F_ID];
   for (int j = 0; j < n; ++j) {
     const uint32_t i = index[j];

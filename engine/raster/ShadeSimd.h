@@ -76,7 +76,8 @@ __attribute__((always_inline)) inline void addLight8(const vf8 n[3], const vf8 w
     const vf8 hh = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
     const vf8 nh = n[0] * h[0] + n[1] * h[1] + n[2] * h[2];
     const vi8 ok = (hh > splat(0.0f)) & (nh > splat(0.0f));
-    const vf8 cos2 = simd::vmin(nh * nh / simd::select(ok, hh, splat(1.0f)), splat(1.0f));
+    // Lanes not ok (hh = 0 among them: 0 / 0) are zeroed below, whatever their cos2.
+    const vf8 cos2 = simd::vmin(nh * nh / hh, splat(1.0f));
     const vf8 power = s.wholeShininess ? powHalfWhole(cos2, s.wholeShininess, s.halfPowerSquarings)
                                        : simd::powUnit(cos2, 0.5f * s.shininess);
     spec = simd::select(ok, specular * power, splat(0.0f));
