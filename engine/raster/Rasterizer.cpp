@@ -19,6 +19,10 @@
 #include <type_traits>
 #include <vector>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include "Clip.h"
 #include "Cull.h"
 #include "PipelineTypes.h"
@@ -128,6 +132,78 @@ private:
   size_t mSize = 0;
 };
 
+// The record storage of one thread for one render: the records of every chunk it sets up,
+// contiguous per chunk and packed chunk after chunk, in blocks of 2 MB pages kept between
+// renders (each chunk had its own array of CHUNK_TRIANGLES slots, in 4 KB pages, before). A
+// view's records are 160 MB on tori-1m, read back by the tiles in sparse order. Packed in 4 KB
+// pages, tori-1m was ~1 ms slower than with the per-chunk arrays; 2 MB pages made it faster
+// (one thread, pinned, alternated: tori-1m 55.3 -> 53.9 ms median, engine 9.48 -> 9.33,
+// cave-engine 22.8 -> 22.4). The chunks share the blocks: a block per chunk would back 2 MB for
+// a chunk's ~0.7 MB of records (tori-1m's resident memory 230 -> 580 MB when tried).
+class RecordArena {
+public:
+  // Every record of the last render may be overwritten.
+  void reset() noexcept {
+    mBlock = 0;
+    mUsed = 0;
+  }
+  // A chunk's records start at the current position, with room for at least `slots`.
+  TriangleRecord* begin(size_t slots, size_t& capacity) {
+    if (mBlock == mBlocks.size() || mBlocks[mBlock].slots - mUsed < slots) nextBlock(slots);
+    capacity = mBlocks[mBlock].slots - mUsed;
+    return mBlocks[mBlock].data.get() + mUsed;
+  }
+  // The `count` records at `records` (the chunk begun last) need room for `slots`: moved to the
+  // start of another block. Blocks are large, so this is rare (once per block, at most).
+  TriangleRecord* grow(TriangleRecord* records, size_t count, size_t slots, size_t& capacity) {
+    nextBlock(slots);
+    TriangleRecord* to = mBlocks[mBlock].data.get();
+    if (count) std::memcpy(static_cast<void*>(to), records, count * sizeof(TriangleRecord));
+    capacity = mBlocks[mBlock].slots;
+    return to;
+  }
+  // The chunk begun last keeps its first `count` records.
+  void commit(size_t count) noexcept { mUsed += count; }
+
+private:
+  static constexpr size_t PAGE_BYTES = size_t(2) << 20;
+  static constexpr size_t BLOCK_SLOTS = 16 * PAGE_BYTES / sizeof(TriangleRecord);
+
+  struct Free {
+    void operator()(TriangleRecord* p) const noexcept { std::free(p); }
+  };
+  struct Block {
+    std::unique_ptr<TriangleRecord, Free> data;
+    size_t slots = 0;
+  };
+
+  // The next block, made (or replaced by a larger one) when it has fewer than `slots`.
+  void nextBlock(size_t slots) {
+    const size_t next = mBlock == mBlocks.size() ? mBlock : mBlock + 1;
+    if (next == mBlocks.size() || mBlocks[next].slots < slots) {
+      static_assert(PAGE_BYTES % alignof(TriangleRecord) == 0);
+      const size_t bytes = (std::max(slots, BLOCK_SLOTS) * sizeof(TriangleRecord) + PAGE_BYTES - 1) / PAGE_BYTES * PAGE_BYTES;
+      void* p = std::aligned_alloc(PAGE_BYTES, bytes);
+      if (!p) throw std::bad_alloc();
+#if defined(MADV_HUGEPAGE)
+      madvise(p, bytes, MADV_HUGEPAGE);  // advice only: 4 KB pages if refused
+#endif
+      Block b;
+      b.data.reset(static_cast<TriangleRecord*>(p));
+      b.slots = bytes / sizeof(TriangleRecord);
+      if (next == mBlocks.size())
+        mBlocks.push_back(std::move(b));
+      else
+        mBlocks[next] = std::move(b);
+    }
+    mBlock = next;
+    mUsed = 0;
+  }
+
+  std::vector<Block> mBlocks;
+  size_t mBlock = 0, mUsed = 0;  // the current block and its slots taken
+};
+
 // Phases of one view's work; each phase is a list of independent jobs.
 enum Phase : uint32_t { PREPARE = 0, TRANSFORM, SETUP, TILES, DONE };
 
@@ -145,10 +221,12 @@ struct Segment {
 // One set-up + binning job: its triangles' records, binned by tile (counting sort).
 struct Chunk {
   std::vector<Segment> segments;
-  RawArray<TriangleRecord> records;  // slots; [0, recordCount) hold this render's records (written whole by set-up)
-  // (size_t counts: the uint32_t stores of set-up and binning cannot alias them, so they stay in
-  // registers.)
-  size_t recordCount = 0;
+  // Slots in the arena of the thread that set the chunk up; [0, recordCount) hold this render's
+  // records (written whole by set-up). (size_t counts: the uint32_t stores of set-up and binning
+  // cannot alias them, so they stay in registers.)
+  TriangleRecord* records = nullptr;
+  size_t recordSlots = 0, recordCount = 0;
+  RecordArena* arena = nullptr;
   // (tile, record) before sorting: [0, pairCount) of arrays kept at their size between renders
   // (written by index, no push_back: capacity is checked once per record for all its tiles).
   RawArray<uint32_t> pairTile, pairRecord;
@@ -185,7 +263,7 @@ struct ViewWork {
 
   void prepare();
   void transform(uint32_t job) noexcept;
-  void setup(uint32_t chunk) noexcept;
+  void setup(uint32_t chunk, RecordArena& arena) noexcept;
   void tile(uint32_t tile) noexcept;
   void finish() noexcept;
 };
@@ -430,7 +508,7 @@ constexpr uint32_t VERTEX_PREFETCH_TRIANGLES = 16;
 // record asks for ownership of the slot this many records ahead, so its stores do not wait for
 // the lines (tori-1m front end a further 20.5 -> 19.3 ms; 2 ahead was slower, 8 and 16 alike).
 constexpr size_t RECORD_PREFETCH_AHEAD = 4;
-// Record slots a chunk adds at a time (96 KB).
+// The least room a chunk's records start with, and grow by when they move (96 KB).
 constexpr size_t RECORD_SLOTS_GROWTH = 256;
 
 // Sets up a draw's triangles into a chunk's records (several for a clipped polygon). The cheap
@@ -606,8 +684,8 @@ private:
   // throw and at the end.
   void takeCursor() noexcept {
     Chunk& c = mChunk;
-    mRecords = c.records.data();
-    mRecordSlots = c.records.size();
+    mRecords = c.records;
+    mRecordSlots = c.recordSlots;
     mRecordCount = c.recordCount;
     mPairTile = c.pairTile.data();
     mPairRecord = c.pairRecord.data();
@@ -625,11 +703,11 @@ private:
     if (mRecordCount == mRecordSlots) [[unlikely]] addSlot();
     return mRecords[mRecordCount];
   }
-  // More slots, a few hundred at a time (not one: each growth costs a call; not the whole
-  // reservation: slots are written when made, and most chunks fill a fraction of it).
+  // More slots (the arena's block is full: the chunk's records move to another).
   [[gnu::noinline]] void addSlot() {
     putCursor();
-    mChunk.records.grow(mChunk.records.size() + RECORD_SLOTS_GROWTH);
+    Chunk& c = mChunk;
+    c.records = c.arena->grow(c.records, c.recordCount, c.recordCount + RECORD_SLOTS_GROWTH, c.recordSlots);
     takeCursor();
   }
 
@@ -735,16 +813,15 @@ void prefetchRecord(const TriangleRecord& t) noexcept {
 
 }  // namespace
 
-void ViewWork::setup(uint32_t index) noexcept {
+void ViewWork::setup(uint32_t index, RecordArena& arena) noexcept {
   Chunk& c = chunks[index];
   c.stats = Stats{};
   c.recordCount = 0;
   c.pairCount = 0;
   const size_t tileCount = size_t(tilesX) * size_t(tilesY);
   try {
-    // Slots for a chunk's usual records up front (its memory is faulted in only where records
-    // are written): growing by doubling would copy the slots during the first frames.
-    c.records.grow(CHUNK_TRIANGLES);
+    c.arena = &arena;
+    c.records = arena.begin(RECORD_SLOTS_GROWTH, c.recordSlots);
     c.tileStart.assign(tileCount + 1, 0);  // counts per tile (at t + 1) while binning
     for (const Segment& s : c.segments) {
       if (invalid[s.draw]) continue;
@@ -761,6 +838,7 @@ void ViewWork::setup(uint32_t index) noexcept {
     const uint32_t* const pairTile = c.pairTile.data();
     const uint32_t* const pairRecord = c.pairRecord.data();
     for (size_t p = 0; p < c.pairCount; ++p) sorted[cursor[pairTile[p]]++] = pairRecord[p];
+    arena.commit(c.recordCount);
   } catch (...) {
     // Out of memory while binning: this chunk draws nothing (counted as degenerate).
     c.stats.trianglesDegenerate += c.recordCount;
@@ -796,7 +874,7 @@ void ViewWork::tile(uint32_t index) noexcept {
   for (uint32_t k = 0; k < chunkCount; ++k) {
     const Chunk& c = chunks[k];
     // Locals the per-record call cannot change (the chunk's vectors are reloaded otherwise).
-    const TriangleRecord* const records = c.records.data();
+    const TriangleRecord* const records = c.records;
     const uint32_t* const list = c.tileRecords.data() + c.tileStart[index];
     const uint32_t n = c.tileStart[index + 1] - c.tileStart[index];
     for (uint32_t i = 0; i < n && i < PREFETCH_RECORDS; ++i) prefetchRecord(records[list[i]]);
@@ -839,6 +917,8 @@ void ViewWork::finish() noexcept {
 // The persistent pool and the batch being rendered.
 struct Rasterizer::Pool {
   std::vector<std::thread> workers;
+  // Record storage per thread: [0] the thread that calls render, [i] worker i - 1.
+  std::vector<std::unique_ptr<RecordArena>> arenas;
   std::mutex mutex;
   std::condition_variable wake, done;
   uint64_t generation = 0;
@@ -871,7 +951,7 @@ struct Rasterizer::Pool {
     if (v.jobCount[phase] > 1) announce();
   }
 
-  void run(ViewWork& v, uint32_t phase, uint32_t index) noexcept {
+  void run(ViewWork& v, uint32_t phase, uint32_t index, RecordArena& arena) noexcept {
     switch (phase) {
       case PREPARE:
         try {
@@ -899,7 +979,7 @@ struct Rasterizer::Pool {
       }
       case SETUP: {
         const auto t0 = Clock::now();
-        v.setup(index);
+        v.setup(index, arena);
         v.nsFrontEnd.fetch_add(nsSince(t0), std::memory_order_relaxed);
         break;
       }
@@ -909,7 +989,7 @@ struct Rasterizer::Pool {
   }
 
   // Takes jobs from the earliest views first until every view of the batch is done.
-  void work() noexcept {
+  void work(RecordArena& arena) noexcept {
     size_t first = 0;
     while (viewsDone.load(std::memory_order_acquire) < viewCount) {
       const uint32_t seenEpoch = epoch.load(std::memory_order_acquire);
@@ -926,7 +1006,7 @@ struct Rasterizer::Pool {
         const uint64_t got = v.state.fetch_add(1, std::memory_order_acq_rel);
         const uint32_t phase = uint32_t(got >> 32), index = uint32_t(got);
         if (phase >= DONE || index >= v.jobCount[phase]) continue;
-        run(v, phase, index);
+        run(v, phase, index, arena);
         if (v.remaining.fetch_sub(1, std::memory_order_acq_rel) == 1) open(v, phase + 1);
         ran = true;
       }
@@ -934,7 +1014,7 @@ struct Rasterizer::Pool {
     }
   }
 
-  void workerLoop() {
+  void workerLoop(size_t thread) {
     uint64_t seen = 0;
     for (;;) {
       {
@@ -943,7 +1023,7 @@ struct Rasterizer::Pool {
         if (stop) return;
         seen = generation;
       }
-      work();
+      work(*arenas[thread]);
       std::lock_guard lock(mutex);
       if (++finished == workers.size()) done.notify_one();
     }
@@ -963,8 +1043,10 @@ struct Rasterizer::Pool {
       v.remaining.store(1);
       v.state.store(uint64_t(PREPARE) << 32);
     }
+    // The last render's records are done with (every thread is idle).
+    for (auto& a : arenas) a->reset();
     if (workers.empty()) {
-      work();
+      work(*arenas[0]);
       return;
     }
     {
@@ -973,7 +1055,7 @@ struct Rasterizer::Pool {
       ++generation;
     }
     wake.notify_all();
-    work();
+    work(*arenas[0]);
     std::unique_lock lock(mutex);
     done.wait(lock, [&] { return finished == workers.size(); });
   }
@@ -983,7 +1065,8 @@ Rasterizer::Rasterizer() : Rasterizer(RasterizerOptions{}) {}
 
 Rasterizer::Rasterizer(RasterizerOptions options)
     : mPool(std::make_unique<Pool>()), mThreads(options.threads > 1 ? options.threads : 1) {
-  for (int i = 1; i < mThreads; ++i) mPool->workers.emplace_back([this] { mPool->workerLoop(); });
+  for (int i = 0; i < mThreads; ++i) mPool->arenas.push_back(std::make_unique<RecordArena>());
+  for (int i = 1; i < mThreads; ++i) mPool->workers.emplace_back([this, i] { mPool->workerLoop(size_t(i)); });
 }
 
 Rasterizer::~Rasterizer() {
