@@ -43,19 +43,15 @@ enum ShadeField : int {
   F_D = 0,         // 3: D at the tile origin pixel centre, dD/dx, dD/dy
   F_FLIP = 3,      // -1 for a back face (its normals are flipped to the rendered side), else 1
   F_ID = 4,        // the primitive id (its bits; records only: shadeMixed writes it per lane)
-  F_GEOMETRY = 5,  // the N planes of eye position and normal (VARYING_EYE_POSITION .. +5) at 5 + 3m
-  F_UV = 23,       // the N planes of u and v at 23 + 3m (their slopes also give the texture LOD)
-  F_COLOUR = 29,   // Gouraud: the N planes of r, g, b, a at 29 + 3c; Flat: the colour at 29 + c
-  SHADE_FIELDS = 56  // seven blocks of eight (41 used)
+  F_VARYINGS = 8,  // the N planes of the VARYING_COUNT varyings: values at 8 + m, x slopes at 16 + m,
+                   // y slopes at 24 + m (eye position, normal, uv: one block each, made eight at a time)
+  F_COLOUR = 32,   // Gouraud: the N planes of r, g, b, a at 32 + c, 36 + c, 40 + c; Flat: the colour at 32 + c
+  SHADE_FIELDS = 56  // seven blocks of eight (44 used)
 };
 static_assert(SHADE_FIELDS == SHADE_RECORD_FLOATS && SHADE_FIELDS % simd::LANES == 0, "record layout");
-static_assert(VARYING_EYE_POSITION == 0 && VARYING_EYE_NORMAL == 3 && VARYING_UV == 6, "field layout");
+static_assert(VARYING_EYE_POSITION == 0 && VARYING_EYE_NORMAL == 3 && VARYING_UV == 6 && VARYING_COUNT == 8,
+              "field layout");
 constexpr int SHADE_BLOCKS = SHADE_FIELDS / simd::LANES;
-
-// The plane (value at the tile origin, x slope, y slope) of varying m (geometry, then uv).
-constexpr int varyingPlane(int m) noexcept {
-  return m < VARYING_UV ? F_GEOMETRY + 3 * m : F_UV + 3 * (m - VARYING_UV);
-}
 
 // Per (triangle, tile): constants of the row loop.
 struct TriangleInTile {
@@ -121,12 +117,13 @@ void writeSurface(const TileContext& tile, const Shaded& sh, int j, size_t i) no
 __attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, vf8 fx, vf8 fy, uint32_t active,
                                                      Shaded& out) noexcept {
   const DrawState& d = *c.d;
-  auto plane = [&](int f) { return c.f[f] + fx * c.f[f + 1] + fy * c.f[f + 2]; };
+  // A plane's value at the pixels: its value at the tile origin at f, its slopes `stride` apart.
+  auto plane = [&](int f, int stride) { return c.f[f] + fx * c.f[f + stride] + fy * c.f[f + 2 * stride]; };
   // 1 / D, or 0 where D is not positive (pixels on a degenerate plane, where the weights are
   // meaningless): the varyings are 0 there, whose zero normal faces the eye below.
-  const vf8 sum = plane(F_D);
+  const vf8 sum = plane(F_D, 1);
   const vf8 inv = simd::select(sum > splat(0.0f), splat(1.0f) / sum, splat(0.0f));
-  auto varying = [&](int m) { return plane(varyingPlane(m)) * inv; };
+  auto varying = [&](int m) { return plane(F_VARYINGS + m, VARYING_COUNT) * inv; };
   const bool needGeometry = (c.phong && !d.shade.unlit) || c.view->writeSurface;
   if (needGeometry) {
     for (int i = 0; i < 3; ++i) out.position[i] = varying(VARYING_EYE_POSITION + i);
@@ -157,13 +154,12 @@ __attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, v
   if (c.textured) {
     const TextureView& tex = *d.shade.texture;
     // d(N/D)/dx = (dN/dx - (N/D) dD/dx) / D.
-    const vf8* gu = c.f + varyingPlane(VARYING_UV);
-    const vf8* gv = c.f + varyingPlane(VARYING_UV + 1);
+    const vf8* gu = c.f + F_VARYINGS + VARYING_UV;  // the u plane: slopes at +8 and +16
     const vf8* gd = c.f + F_D;
-    const vf8 dudx = (gu[1] - out.uv[0] * gd[1]) * inv;
-    const vf8 dudy = (gu[2] - out.uv[0] * gd[2]) * inv;
-    const vf8 dvdx = (gv[1] - out.uv[1] * gd[1]) * inv;
-    const vf8 dvdy = (gv[2] - out.uv[1] * gd[2]) * inv;
+    const vf8 dudx = (gu[VARYING_COUNT] - out.uv[0] * gd[1]) * inv;
+    const vf8 dudy = (gu[2 * VARYING_COUNT] - out.uv[0] * gd[2]) * inv;
+    const vf8 dvdx = (gu[VARYING_COUNT + 1] - out.uv[1] * gd[1]) * inv;
+    const vf8 dvdy = (gu[2 * VARYING_COUNT + 1] - out.uv[1] * gd[2]) * inv;
     for (uint32_t m = active; m; m &= m - 1) {
       const int j = std::countr_zero(m);
       const float lod = textureLod(tex, dudx[j], dvdx[j], dudy[j], dvdy[j]);
@@ -186,7 +182,7 @@ __attribute__((always_inline)) inline void shadeLanes(const TriangleInTile& c, v
   } else if (c.flatColour) {
     for (int i = 0; i < 4; ++i) out.rgba[i] = c.f[F_COLOUR + i] * texel[i];
   } else {
-    for (int i = 0; i < 4; ++i) out.rgba[i] = plane(F_COLOUR + 3 * i) * inv * texel[i];
+    for (int i = 0; i < 4; ++i) out.rgba[i] = plane(F_COLOUR + i, 4) * inv * texel[i];
   }
 }
 
@@ -302,8 +298,7 @@ inline vu8 packShaded(const TriangleInTile& c, const vf8 rgba[4]) noexcept {
 template <class Use>
 void forShadedFields(const TriangleInTile& c, Use&& use) {
   use(F_D, 4);
-  if (c.geometry) use(F_GEOMETRY, 18);
-  if (c.uv) use(F_UV, 6);
+  if (c.geometry || c.uv) use(F_VARYINGS, 3 * VARYING_COUNT);
   if (c.colours) use(F_COLOUR, c.flatColour ? 4 : 12);
 }
 
@@ -339,23 +334,30 @@ void shadeRecord(const TriangleRecord& t, const TileContext& tile, const Triangl
   plane(f + F_D, ones);
   f[F_FLIP] = t.backFacing ? -1.0f : 1.0f;
   f[F_ID] = std::bit_cast<float>(t.primitiveId);
-  auto varyingPlaneOf = [&](int m) {
-    const float a[3] = {t.varyings[0][m], t.varyings[1][m], t.varyings[2][m]};
-    plane(f + varyingPlane(m), a);
-  };
-  if (c.geometry)
-    for (int m = VARYING_EYE_POSITION; m < VARYING_EYE_NORMAL + 3; ++m) varyingPlaneOf(m);
-  if (c.uv)
-    for (int m = VARYING_UV; m < VARYING_UV + 2; ++m) varyingPlaneOf(m);
-  if (c.colours) {
-    if (c.flatColour) {
-      std::memcpy(f + F_COLOUR, &t.colour[0], 4 * sizeof(float));
-    } else {
-      for (int i = 0; i < 4; ++i) {
-        const float a[3] = {t.colour[0][i], t.colour[1][i], t.colour[2][i]};
-        plane(f + F_COLOUR + 3 * i, a);
-      }
+  // The same sums four varyings (or colour channels) at a time, in double lanes: planes of
+  // several values v (four floats per vertex at a[k]) to out (value), out + stride, + 2 stride.
+  typedef double vd4 __attribute__((vector_size(32)));
+  typedef float vf4 __attribute__((vector_size(16)));
+  auto planes4 = [&](float* out, int stride, const float* a0, const float* a1, const float* a2) {
+    vf4 v[3];
+    std::memcpy(&v[0], a0, sizeof v[0]);
+    std::memcpy(&v[1], a1, sizeof v[1]);
+    std::memcpy(&v[2], a2, sizeof v[2]);
+    const vd4 w[3] = {__builtin_convertvector(v[0], vd4), __builtin_convertvector(v[1], vd4),
+                      __builtin_convertvector(v[2], vd4)};
+    for (int i = 0; i < 3; ++i) {
+      const vf4 n = __builtin_convertvector(w[0] * q[0][i] + w[1] * q[1][i] + w[2] * q[2][i], vf4);
+      std::memcpy(out + i * stride, &n, sizeof n);
     }
+  };
+  if (c.geometry || c.uv)
+    for (int m = 0; m < VARYING_COUNT; m += 4)
+      planes4(f + F_VARYINGS + m, VARYING_COUNT, &t.varyings[0][m], &t.varyings[1][m], &t.varyings[2][m]);
+  if (c.colours) {
+    if (c.flatColour)
+      std::memcpy(f + F_COLOUR, &t.colour[0], 4 * sizeof(float));
+    else
+      planes4(f + F_COLOUR, 4, &t.colour[0][0], &t.colour[1][0], &t.colour[2][0]);
   }
 }
 
