@@ -900,6 +900,11 @@ inline void transpose8(const float* const rows[simd::LANES], vf8 out[simd::LANES
 // group of eight from its own splats, plus about 150 to make them); so is the tail of a longer
 // list when it has at most MIXED_TAIL_PIXELS pixels. (Measured with callgrind on tori-100k.)
 constexpr uint32_t MIXED_LIST_PIXELS = 6;
+// resolveVisibility's scan appends pixel by pixel in tiles whose triangles passed the depth test
+// at fewer pixels than this on average. (Pinned one-thread A/B at 4, 8, 16, 32, 64 and always:
+// 32 is fastest on tori-100k, tori-1m, 2CylinderEngine and the CAVE frame; tori-10k, whose
+// triangles pass about 100 pixels a tile, is 5 % slower pixel by pixel.)
+constexpr uint32_t SMALL_PASSED_PER_TRIANGLE = 32;
 constexpr uint32_t MIXED_TAIL_PIXELS = 4;
 
 // Up to eight visible pixels of several small triangles of one draw, shaded together, and the
@@ -979,44 +984,73 @@ void resolveVisibility(TileContext& tile) noexcept {
   for (size_t k = 0; k < n; ++k) buf.visStart[k + 1] = buf.visStart[k] + buf.visTriangles[k].passed + simd::LANES;
   const int w = tile.rect.x1 - tile.rect.x0, h = tile.rect.y1 - tile.rect.y0;
   const vu8 none = vu8{0, 0, 0, 0, 0, 0, 0, 0} + NO_VISIBLE;
-  buf.visFill.assign(buf.visStart.begin(), buf.visStart.end() - 1);
+  // fill[n]: a sink for lanes without a triangle (the per-pixel scan below), one slot past the
+  // last list.
+  buf.visFill.assign(buf.visStart.begin(), buf.visStart.end());
   // Grown, never shrunk: resizing up again would zero-fill the lists' storage every tile.
-  if (buf.visPixels.size() < buf.visStart[n]) buf.visPixels.resize(buf.visStart[n]);
+  if (buf.visPixels.size() < buf.visStart[n] + 1) buf.visPixels.resize(buf.visStart[n] + 1);
   uint32_t* pixels = buf.visPixels.data();
   uint32_t* fill = buf.visFill.data();
   const vu8 lane = (vu8)simd::laneIndexi();
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; x += simd::LANES) {
-      const uint32_t li = uint32_t(y * TILE_SIZE + x);
-      uint32_t* at = buf.vis.data() + li;
-      const vu8 v = simd::loadu(at);
-      uint32_t used = simd::bits((vi8)(v != none));
-      if (!used) continue;
-      simd::storeu(at, none);
-      const vu8 index = lane + li;
-      // The first two triangles of the run without a branch on how many there are (one or two,
-      // unpredictably, at the edges of larger triangles): with one, the second store has an empty
-      // mask and lands in the first's slack. Three or more (rare) loop. (Written out: the same
-      // steps as one lambda ran about 1 % slower on tori-10k, pinned one-thread A/B.)
-      const int j0 = std::countr_zero(used);
-      const uint32_t k0 = v[j0];
-      const uint32_t mine0 = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k0)));
-      fill[k0] += uint32_t(simd::compressStore(pixels + fill[k0], index, mine0));
-      used &= ~mine0;
-      // The highest lane left, or lane j0 (triangle k0) when none is: the lanes left are all
-      // above j0. (A conditional on `used` here compiles to a branch, mispredicted at half the
-      // runs of tori-10k.)
-      const uint32_t k1 = v[31 - std::countl_zero(used | 1u << j0)];
-      const uint32_t mine1 = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k1))) & used;
-      fill[k1] += uint32_t(simd::compressStore(pixels + fill[k1], index, mine1));
-      used &= ~mine1;
-      while (used) {
-        const uint32_t k = v[std::countr_zero(used)];
-        const uint32_t mine = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k)));
-        fill[k] += uint32_t(simd::compressStore(pixels + fill[k], index, mine));
-        used &= ~mine;
+  // Small triangles (runs of eight hold several: four to eight on a million-triangle mesh): a
+  // run's pixels are appended one by one, each to its own triangle's list, without a branch on
+  // how many triangles there are; runs of larger triangles, which hold one or two, move a
+  // triangle's lanes together (one by one, consecutive appends to one list would wait on each
+  // other's count). Chosen per tile by the pixels that passed the depth test per triangle, a
+  // bound on the visible ones.
+  const uint32_t passedTotal = buf.visStart[n] - uint32_t(n) * simd::LANES;
+  if (passedTotal < SMALL_PASSED_PER_TRIANGLE * n) {
+    const vu8 sink = vu8{0, 0, 0, 0, 0, 0, 0, 0} + uint32_t(n);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; x += simd::LANES) {
+        const uint32_t li = uint32_t(y * TILE_SIZE + x);
+        uint32_t* at = buf.vis.data() + li;
+        const vu8 v = simd::loadu(at);
+        const vi8 live = (vi8)(v != none);
+        if (!simd::bits(live)) continue;
+        simd::storeu(at, none);
+        uint32_t k[simd::LANES], step[simd::LANES];
+        simd::storeu(k, simd::selectu(live, v, sink));
+        simd::storeu(step, (vu8)live & 1u);
+        for (int j = 0; j < simd::LANES; ++j) {
+          pixels[fill[k[j]]] = li + uint32_t(j);
+          fill[k[j]] += step[j];
+        }
       }
-    }
+  } else {
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; x += simd::LANES) {
+        const uint32_t li = uint32_t(y * TILE_SIZE + x);
+        uint32_t* at = buf.vis.data() + li;
+        const vu8 v = simd::loadu(at);
+        uint32_t used = simd::bits((vi8)(v != none));
+        if (!used) continue;
+        simd::storeu(at, none);
+        const vu8 index = lane + li;
+        // The first two triangles of the run without a branch on how many there are (one or two,
+        // unpredictably, at the edges of larger triangles): with one, the second store has an empty
+        // mask and lands in the first's slack. Three or more (rare) loop. (Written out: the same
+        // steps as one lambda ran about 1 % slower on tori-10k, pinned one-thread A/B.)
+        const int j0 = std::countr_zero(used);
+        const uint32_t k0 = v[j0];
+        const uint32_t mine0 = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k0)));
+        fill[k0] += uint32_t(simd::compressStore(pixels + fill[k0], index, mine0));
+        used &= ~mine0;
+        // The highest lane left, or lane j0 (triangle k0) when none is: the lanes left are all
+        // above j0. (A conditional on `used` here compiles to a branch, mispredicted at half the
+        // runs of tori-10k.)
+        const uint32_t k1 = v[31 - std::countl_zero(used | 1u << j0)];
+        const uint32_t mine1 = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k1))) & used;
+        fill[k1] += uint32_t(simd::compressStore(pixels + fill[k1], index, mine1));
+        used &= ~mine1;
+        while (used) {
+          const uint32_t k = v[std::countr_zero(used)];
+          const uint32_t mine = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k)));
+          fill[k] += uint32_t(simd::compressStore(pixels + fill[k], index, mine));
+          used &= ~mine;
+        }
+      }
+  }
   // A triangle with at least MIXED_LIST_PIXELS visible pixels is shaded from its own splat
   // constants; the pixels of smaller ones (most of a detailed model's triangles cover one to
   // three) are batched eight at a time across the triangles of a draw, each lane with its
