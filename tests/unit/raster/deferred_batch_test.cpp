@@ -103,11 +103,13 @@ View litView() {
   return v;
 }
 
-// Renders the fine and coarse fields with the given material in the given alpha mode.
-Target render(const Field& fine, const Field& coarse, Material m, AlphaMode mode) {
+// Renders the fine and coarse fields (or the coarse one alone: fine null) with the given
+// material in the given alpha mode.
+Target render(const Field* fine, const Field& coarse, Material m, AlphaMode mode) {
   m.alphaMode = mode;
   m.alphaCutoff = 0.0f;  // Mask: every fragment stays (alpha is 1), but it is shaded forward
-  const std::vector<DrawItem> draws = {drawOf(fine, m, 0), drawOf(coarse, m, 1u << 20)};
+  std::vector<DrawItem> draws = {drawOf(coarse, m, 1u << 20)};
+  if (fine) draws.insert(draws.begin(), drawOf(*fine, m, 0));
   View view = litView();
   Target t;
   Rasterizer r;
@@ -139,8 +141,8 @@ TEST_P(DeferredBatch, EqualsForwardShadingBitForBit) {
   if (c.doubleSided)  // wound clockwise: back faces, their normals flipped to the eye
     for (size_t i = 0; i < fineBack.indices.size(); i += 3) std::swap(fineBack.indices[i + 1], fineBack.indices[i + 2]);
 
-  const Target deferred = render(fineBack, coarse, m, AlphaMode::Opaque);
-  const Target forward = render(fineBack, coarse, m, AlphaMode::Mask);
+  const Target deferred = render(&fineBack, coarse, m, AlphaMode::Opaque);
+  const Target forward = render(&fineBack, coarse, m, AlphaMode::Mask);
   ASSERT_EQ(deferred.colour.size(), size_t(W) * H);
   ASSERT_EQ(forward.colour.size(), deferred.colour.size());
 
@@ -168,6 +170,37 @@ TEST_P(DeferredBatch, EqualsForwardShadingBitForBit) {
   EXPECT_EQ(surfaceDiff, 0);
   // Not a blank image: the checks above compare something.
   EXPECT_GT(pixelsOf.size(), 5000u);
+}
+
+// The coarse field alone: every tile holds only triangles of dozens of pixels, whose visible
+// pixels the resolve sorts a triangle's lanes at a time (with the fine field, tiles of one to
+// three pixels per triangle are sorted pixel by pixel). Same comparison.
+TEST_P(DeferredBatch, LargeTrianglesAloneEqualForwardShadingBitForBit) {
+  const Case c = GetParam();
+  const Field coarse = makeField(6, 6, -0.5f, 0.05f, -0.3f, 0.3f, -0.8f, 0.03f);
+  static const Checker checker;
+  Material m;
+  m.baseColour = Vec4f(0.7f, 0.45f, 0.3f, 1.0f);
+  m.specular = 0.5f;
+  m.shininess = 30.0f;
+  m.shading = c.shading;
+  m.doubleSided = c.doubleSided;
+  if (c.textured) m.baseColourTexture = &checker.view;
+  const Target deferred = render(nullptr, coarse, m, AlphaMode::Opaque);
+  const Target forward = render(nullptr, coarse, m, AlphaMode::Mask);
+  ASSERT_EQ(forward.colour.size(), deferred.colour.size());
+  size_t covered = 0;
+  int colourDiff = 0, idDiff = 0, surfaceDiff = 0;
+  for (size_t i = 0; i < deferred.colour.size(); ++i) {
+    covered += deferred.id[i] != NO_PRIMITIVE;
+    colourDiff += deferred.colour[i] != forward.colour[i];
+    idDiff += deferred.id[i] != forward.id[i];
+    surfaceDiff += std::memcmp(&deferred.surface[i], &forward.surface[i], sizeof(SurfaceSample)) != 0;
+  }
+  EXPECT_GT(covered, 3000u);  // 72 triangles of about 40-100 pixels each
+  EXPECT_EQ(colourDiff, 0);
+  EXPECT_EQ(idDiff, 0);
+  EXPECT_EQ(surfaceDiff, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, DeferredBatch,
