@@ -802,13 +802,18 @@ private:
 
 // A view's records (megabytes, written by set-up before any tile starts) are long gone from the
 // caches when a tile reads them, a sparse subset in increasing order that the hardware
-// prefetcher cannot follow: each tile asks for its next few records while rasterizing one.
-constexpr uint32_t PREFETCH_RECORDS = 4;
+// prefetcher cannot follow: each tile asks for its next few records while rasterizing one, in
+// two steps: into L2 from further ahead (more misses in flight than the L1's miss buffers hold:
+// six lines a record), then into L1. (tori-1m, one thread, alternated: 4 ahead into L1 53.3 ms,
+// 8 into L2 + 2 into L1 52.4 ms (11 of 12 pairs faster); engine, tori-10k, cave-engine alike;
+// L2 alone at 6, 8 or 12 ahead no better on tori-1m and slower on engine.)
+constexpr uint32_t PREFETCH_RECORDS_L2 = 8, PREFETCH_RECORDS_L1 = 2;
 
+template <int Locality>
 void prefetchRecord(const TriangleRecord& t) noexcept {
   static_assert(alignof(TriangleRecord) == 64 && sizeof(TriangleRecord) % 64 == 0);
   const char* p = reinterpret_cast<const char*>(&t);
-  for (size_t line = 0; line < sizeof(TriangleRecord); line += 64) __builtin_prefetch(p + line);
+  for (size_t line = 0; line < sizeof(TriangleRecord); line += 64) __builtin_prefetch(p + line, 0, Locality);
 }
 
 }  // namespace
@@ -877,9 +882,11 @@ void ViewWork::tile(uint32_t index) noexcept {
     const TriangleRecord* const records = c.records;
     const uint32_t* const list = c.tileRecords.data() + c.tileStart[index];
     const uint32_t n = c.tileStart[index + 1] - c.tileStart[index];
-    for (uint32_t i = 0; i < n && i < PREFETCH_RECORDS; ++i) prefetchRecord(records[list[i]]);
+    for (uint32_t i = 0; i < n && i < PREFETCH_RECORDS_L2; ++i) prefetchRecord<1>(records[list[i]]);
+    for (uint32_t i = 0; i < n && i < PREFETCH_RECORDS_L1; ++i) prefetchRecord<3>(records[list[i]]);
     for (uint32_t i = 0; i < n; ++i) {
-      if (i + PREFETCH_RECORDS < n) prefetchRecord(records[list[i + PREFETCH_RECORDS]]);
+      if (i + PREFETCH_RECORDS_L2 < n) prefetchRecord<1>(records[list[i + PREFETCH_RECORDS_L2]]);
+      if (i + PREFETCH_RECORDS_L1 < n) prefetchRecord<3>(records[list[i + PREFETCH_RECORDS_L1]]);
       const TriangleRecord& t = records[list[i]];
       rasterizeInTile(t, drawStates[t.draw], tc);
     }
