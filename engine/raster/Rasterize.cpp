@@ -220,8 +220,30 @@ void flush(const TriangleInTile& c, FragmentQueue& queue, TileContext& tile, flo
   static_assert((TILE_SIZE & (TILE_SIZE - 1)) == 0 && TILE_PIXELS <= 65536, "fy = index >> log2(TILE_SIZE)");
   const vf8 fy = __builtin_convertvector(index >> std::countr_zero(unsigned(TILE_SIZE)), vf8);
   const uint32_t active = (1u << n) - 1u;
+  // Where the pixels are shaded: their centres, but at several samples a pixel that is not
+  // covered whole is shaded at the mean of its covered samples (as GL's centroid qualifier).
+  // That point is inside the triangle; the centre may not be, and there the interpolation
+  // planes extrapolate (and beyond the triangle's horizon D <= 0, where shading gives up).
+  vf8 sx = fx, sy = fy;
+  if constexpr (S > 1) {
+    constexpr uint32_t ALL = (1u << S) - 1u;
+    const ViewConstants& view = *tile.view;
+    for (int j = 0; j < n; ++j) {
+      const uint32_t covered = queue.samples[j];
+      if (covered == ALL) continue;
+      float ox = 0.0f, oy = 0.0f;
+      for (uint32_t b = covered; b; b &= b - 1) {
+        const int s = std::countr_zero(b);
+        ox += view.sampleX[s];
+        oy += view.sampleY[s];
+      }
+      const float inv = 1.0f / float(std::popcount(covered));
+      sx[j] += ox * inv;
+      sy[j] += oy * inv;
+    }
+  }
   Shaded sh;
-  shadeLanes(c, fx, fy, active, sh);
+  shadeLanes(c, sx, sy, active, sh);
   uint32_t keep = active;
   if (c.mask) {
     keep &= simd::bits(sh.rgba[3] >= splat(d.alphaCutoff));
