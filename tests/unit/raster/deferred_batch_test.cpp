@@ -122,13 +122,8 @@ struct Case {
   bool textured, doubleSided;
 };
 
-class DeferredBatch : public ::testing::TestWithParam<Case> {};
-
-TEST_P(DeferredBatch, EqualsForwardShadingBitForBit) {
-  const Case c = GetParam();
-  // Fine: cells of about 0.9 x 0.9 px; coarse (nearer, over the left half): cells of about 40 px.
-  const Field fine = makeField(210, 160, -1.2f, 1.2f, -0.9f, 0.9f, -1.0f, 0.04f);
-  const Field coarse = makeField(6, 6, -0.5f, 0.05f, -0.3f, 0.3f, -0.8f, 0.03f);
+// The case's material (the checker texture when textured).
+Material materialOf(const Case& c) {
   static const Checker checker;
   Material m;
   m.baseColour = Vec4f(0.7f, 0.45f, 0.3f, 1.0f);
@@ -137,6 +132,20 @@ TEST_P(DeferredBatch, EqualsForwardShadingBitForBit) {
   m.shading = c.shading;
   m.doubleSided = c.doubleSided;
   if (c.textured) m.baseColourTexture = &checker.view;
+  return m;
+}
+
+// The coarse field (cells of about 40 px, nearer than the fine one, over the left half).
+Field coarseField() { return makeField(6, 6, -0.5f, 0.05f, -0.3f, 0.3f, -0.8f, 0.03f); }
+
+class DeferredBatch : public ::testing::TestWithParam<Case> {};
+
+TEST_P(DeferredBatch, EqualsForwardShadingBitForBit) {
+  const Case c = GetParam();
+  // Fine: cells of about 0.9 x 0.9 px; coarse (nearer, over the left half): cells of about 40 px.
+  const Field fine = makeField(210, 160, -1.2f, 1.2f, -0.9f, 0.9f, -1.0f, 0.04f);
+  const Field coarse = coarseField();
+  const Material m = materialOf(c);
   Field fineBack = fine;
   if (c.doubleSided)  // wound clockwise: back faces, their normals flipped to the eye
     for (size_t i = 0; i < fineBack.indices.size(); i += 3) std::swap(fineBack.indices[i + 1], fineBack.indices[i + 2]);
@@ -176,16 +185,8 @@ TEST_P(DeferredBatch, EqualsForwardShadingBitForBit) {
 // pixels the resolve sorts a triangle's lanes at a time (with the fine field, tiles of one to
 // three pixels per triangle are sorted pixel by pixel). Same comparison.
 TEST_P(DeferredBatch, LargeTrianglesAloneEqualForwardShadingBitForBit) {
-  const Case c = GetParam();
-  const Field coarse = makeField(6, 6, -0.5f, 0.05f, -0.3f, 0.3f, -0.8f, 0.03f);
-  static const Checker checker;
-  Material m;
-  m.baseColour = Vec4f(0.7f, 0.45f, 0.3f, 1.0f);
-  m.specular = 0.5f;
-  m.shininess = 30.0f;
-  m.shading = c.shading;
-  m.doubleSided = c.doubleSided;
-  if (c.textured) m.baseColourTexture = &checker.view;
+  const Field coarse = coarseField();
+  const Material m = materialOf(GetParam());
   const Target deferred = render(nullptr, coarse, m, AlphaMode::Opaque);
   const Target forward = render(nullptr, coarse, m, AlphaMode::Mask);
   ASSERT_EQ(forward.colour.size(), deferred.colour.size());
