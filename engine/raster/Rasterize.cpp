@@ -609,12 +609,12 @@ uint32_t rasterizeDeferredQuarter(const TriangleRecord& t, TileContext& tile, co
     const vi8 valid = inColumns & (second ? splati(-1) : (rowOfLane == 0));
     const vi8 cov = ((ev[0] | ev[1] | ev[2]) >= 0) & valid;
     for (int k = 0; k < 3; ++k) ev[k] += step2[k];
-    if (!simd::bits(cov)) continue;
     const size_t li = size_t(y - tile.rect.y0) * TILE_SIZE + size_t(r.x0 - tile.rect.x0);
     const float zRow = float(zX + t.depth[2] * double(y - t.originY));
     // (+0: the centre's depth offset, as in the other paths.)
     const vf8 z = simd::vmin(simd::vmax(splat(zRow) + zStep + splat(0.0f), zMin), zMax);
-    // Two rows of four: gather the halves, test, write them back.
+    // Two rows of four: gather the halves, test, write them back (whether or not a lane is
+    // covered or passes, as the other paths: then the same values; a branch on it mispredicts).
     // (Without a second row, lanes 4-7 read +inf depths: they never pass, and are not stored.)
     static constexpr float NO_ROW[4] = {INFINITY, INFINITY, INFINITY, INFINITY};
     float* d0 = depth + li;
@@ -622,7 +622,6 @@ uint32_t rasterizeDeferredQuarter(const TriangleRecord& t, TileContext& tile, co
     const vf8 stored = simd::joinHalves(d0, d1 ? d1 : NO_ROW);
     const vi8 pass = cov & (z > stored);
     const uint32_t passBits = simd::bits(pass);
-    if (!passBits) continue;
     simd::splitHalves(simd::select(pass, z, stored), d0, d1);
     uint32_t* v0 = vis + li;
     uint32_t* v1 = d1 ? v0 + TILE_SIZE : nullptr;
