@@ -307,7 +307,7 @@ void prepareDrawInTile(const DrawState& d, const ViewConstants& view, TriangleIn
   c.uv = c.textured || view.writeSurface;
   c.colours = !c.phong && !d.shade.unlit;
   c.drawAlpha = !c.textured && (c.phong || d.shade.unlit);
-  c.drawAlphaBits = packedAlpha(d.shade.baseColour.a);
+  c.drawAlphaBits = c.drawAlpha ? packSrgba8(Vec4f(0.0f, 0.0f, 0.0f, d.shade.baseColour.a)) & 0xFF000000u : 0u;
 }
 
 // The packed colours of shaded lanes (packSrgba8x8; the draw's alpha bits where it has one).

@@ -65,13 +65,8 @@ inline simd::vu8 packSrgba8x8(const simd::vf8 rgba[4]) noexcept {
                      (srgb_detail::encode8(rgba[2]) << 16) | (alpha << 24));
 }
 
-// The alpha bits packSrgba8x8 gives every lane whose alpha is a (for an alpha the same in all).
-inline uint32_t packedAlpha(float a) noexcept {
-  const simd::vf8 rgba[4] = {simd::splat(0.0f), simd::splat(0.0f), simd::splat(0.0f), simd::splat(a)};
-  return packSrgba8x8(rgba)[0] & 0xFF000000u;
-}
-
-// packSrgba8x8 for eight pixels of one alpha, given as packedAlpha(alpha).
+// packSrgba8x8 for eight pixels of one alpha, given as its packed bits: packSrgba8's (Srgb.h,
+// bit-identical to packSrgba8x8) top byte.
 inline simd::vu8 packSrgb8x8(const simd::vf8 rgb[3], uint32_t alphaBits) noexcept {
   return (simd::vu8)(srgb_detail::encode8(rgb[0]) | (srgb_detail::encode8(rgb[1]) << 8) |
                      (srgb_detail::encode8(rgb[2]) << 16)) | alphaBits;
