@@ -349,11 +349,7 @@ void shadeRecord(const TriangleRecord& t, const TileContext& tile, const Triangl
     q[k][1] = t.q[k][1];
     q[k][2] = t.q[k][2];
   }
-  auto plane = [&](float* out, const float a[3]) {
-    for (int i = 0; i < 3; ++i) out[i] = float(q[0][i] * a[0] + q[1][i] * a[1] + q[2][i] * a[2]);
-  };
-  const float ones[3] = {1.0f, 1.0f, 1.0f};
-  plane(f + F_D, ones);
+  for (int i = 0; i < 3; ++i) f[F_D + i] = float(q[0][i] + q[1][i] + q[2][i]);  // D = sum q_k
   f[F_FLIP] = t.backFacing ? -1.0f : 1.0f;
   f[F_ID] = std::bit_cast<float>(t.primitiveId);
   // The same sums four varyings (or colour channels) at a time, in double lanes: planes of
