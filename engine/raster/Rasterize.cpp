@@ -1015,58 +1015,59 @@ void resolveVisibility(TileContext& tile) noexcept {
   // triangle's lanes together (one by one, consecutive appends to one list would wait on each
   // other's count). Chosen per tile by the pixels that passed the depth test per triangle, a
   // bound on the visible ones.
+  // Calls run(li, v, used) for each run of eight pixels holding a triangle (tile-local index li,
+  // their entries v, the lanes that do), leaving the visibility buffer empty behind it.
+  auto forEachRun = [&](auto&& run) {
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; x += simd::LANES) {
+        const uint32_t li = uint32_t(y * TILE_SIZE + x);
+        uint32_t* at = buf.vis.data() + li;
+        const vu8 v = simd::loadu(at);
+        const uint32_t used = simd::bits((vi8)(v != none));
+        if (!used) continue;
+        simd::storeu(at, none);
+        run(li, v, used);
+      }
+  };
   const uint32_t passedTotal = buf.visStart[n] - uint32_t(n) * simd::LANES;
   if (passedTotal < SMALL_PASSED_PER_TRIANGLE * n) {
     const vu8 sink = vu8{0, 0, 0, 0, 0, 0, 0, 0} + uint32_t(n);
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; x += simd::LANES) {
-        const uint32_t li = uint32_t(y * TILE_SIZE + x);
-        uint32_t* at = buf.vis.data() + li;
-        const vu8 v = simd::loadu(at);
-        const vi8 live = (vi8)(v != none);
-        if (!simd::bits(live)) continue;
-        simd::storeu(at, none);
-        uint32_t k[simd::LANES], step[simd::LANES];
-        simd::storeu(k, simd::selectu(live, v, sink));
-        simd::storeu(step, (vu8)live & 1u);
-        for (int j = 0; j < simd::LANES; ++j) {
-          pixels[fill[k[j]]] = li + uint32_t(j);
-          fill[k[j]] += step[j];
-        }
+    forEachRun([&](uint32_t li, vu8 v, uint32_t) {
+      const vi8 live = (vi8)(v != none);
+      uint32_t k[simd::LANES], step[simd::LANES];
+      simd::storeu(k, simd::selectu(live, v, sink));
+      simd::storeu(step, (vu8)live & 1u);
+      for (int j = 0; j < simd::LANES; ++j) {
+        pixels[fill[k[j]]] = li + uint32_t(j);
+        fill[k[j]] += step[j];
       }
+    });
   } else {
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; x += simd::LANES) {
-        const uint32_t li = uint32_t(y * TILE_SIZE + x);
-        uint32_t* at = buf.vis.data() + li;
-        const vu8 v = simd::loadu(at);
-        uint32_t used = simd::bits((vi8)(v != none));
-        if (!used) continue;
-        simd::storeu(at, none);
-        const vu8 index = lane + li;
-        // The first two triangles of the run without a branch on how many there are (one or two,
-        // unpredictably, at the edges of larger triangles): with one, the second store has an empty
-        // mask and lands in the first's slack. Three or more (rare) loop. (Written out: the same
-        // steps as one lambda ran about 1 % slower on tori-10k, pinned one-thread A/B.)
-        const int j0 = std::countr_zero(used);
-        const uint32_t k0 = v[j0];
-        const uint32_t mine0 = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k0)));
-        fill[k0] += uint32_t(simd::compressStore(pixels + fill[k0], index, mine0));
-        used &= ~mine0;
-        // The highest lane left, or lane j0 (triangle k0) when none is: the lanes left are all
-        // above j0. (A conditional on `used` here compiles to a branch, mispredicted at half the
-        // runs of tori-10k.)
-        const uint32_t k1 = v[31 - std::countl_zero(used | 1u << j0)];
-        const uint32_t mine1 = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k1))) & used;
-        fill[k1] += uint32_t(simd::compressStore(pixels + fill[k1], index, mine1));
-        used &= ~mine1;
-        while (used) {
-          const uint32_t k = v[std::countr_zero(used)];
-          const uint32_t mine = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k)));
-          fill[k] += uint32_t(simd::compressStore(pixels + fill[k], index, mine));
-          used &= ~mine;
-        }
+    forEachRun([&](uint32_t li, vu8 v, uint32_t used) {
+      const vu8 index = lane + li;
+      // The first two triangles of the run without a branch on how many there are (one or two,
+      // unpredictably, at the edges of larger triangles): with one, the second store has an empty
+      // mask and lands in the first's slack. Three or more (rare) loop. (Written out: the same
+      // steps as one lambda ran about 1 % slower on tori-10k, pinned one-thread A/B.)
+      const int j0 = std::countr_zero(used);
+      const uint32_t k0 = v[j0];
+      const uint32_t mine0 = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k0)));
+      fill[k0] += uint32_t(simd::compressStore(pixels + fill[k0], index, mine0));
+      used &= ~mine0;
+      // The highest lane left, or lane j0 (triangle k0) when none is: the lanes left are all
+      // above j0. (A conditional on `used` here compiles to a branch, mispredicted at half the
+      // runs of tori-10k.)
+      const uint32_t k1 = v[31 - std::countl_zero(used | 1u << j0)];
+      const uint32_t mine1 = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k1))) & used;
+      fill[k1] += uint32_t(simd::compressStore(pixels + fill[k1], index, mine1));
+      used &= ~mine1;
+      while (used) {
+        const uint32_t k = v[std::countr_zero(used)];
+        const uint32_t mine = simd::bits((vi8)(v == (vu8{0, 0, 0, 0, 0, 0, 0, 0} + k)));
+        fill[k] += uint32_t(simd::compressStore(pixels + fill[k], index, mine));
+        used &= ~mine;
       }
+    });
   }
   // A triangle with at least MIXED_LIST_PIXELS visible pixels is shaded from its own splat
   // constants; the pixels of smaller ones (most of a detailed model's triangles cover one to
