@@ -575,6 +575,11 @@ void rasterizeSamples(const TriangleRecord& t, const DrawState& d, TileContext& 
 // frame, engine: 106.8M blocks only, 104.6M at 16, 104.2M at 24, 104.0M at 32.)
 constexpr int NARROW_RUN_PX = 24;
 
+// Edge function k of t at the centre of pixel (x, y), sub-pixel^2 units (64 bits).
+inline int64_t edgeAtPixel(const TriangleRecord& t, int x, int y, int k) noexcept {
+  return t.edgeC[k] + int64_t(x - t.originX) * t.edgeA[k] + int64_t(y - t.originY) * t.edgeB[k];
+}
+
 // The deferred pass for a small triangle at most four pixels wide in the tile (slivers of a
 // detailed model: cylinder sides; most of a million-triangle mesh): two rows per vector, lanes
 // 0-3 in row y and 4-7 in row y + 1, half the row steps. Its own function: the other paths'
@@ -590,8 +595,8 @@ uint32_t rasterizeDeferredQuarter(const TriangleRecord& t, TileContext& tile, co
   const vf8 columnF = __builtin_convertvector(column, vf8), rowF = __builtin_convertvector(rowOfLane, vf8);
   vi8 ev[3], step2[3];
   for (int k = 0; k < 3; ++k) {
-    const int64_t e = t.edgeC[k] + int64_t(r.x0 - t.originX) * t.edgeA[k] + int64_t(r.y0 - t.originY) * t.edgeB[k];
-    ev[k] = splati(int32_t(e)) + column * int32_t(t.edgeA[k]) + rowOfLane * int32_t(t.edgeB[k]);
+    ev[k] = splati(int32_t(edgeAtPixel(t, r.x0, r.y0, k))) + column * int32_t(t.edgeA[k]) +
+            rowOfLane * int32_t(t.edgeB[k]);
     step2[k] = splati(int32_t(2 * t.edgeB[k]));
   }
   const vi8 inColumns = column < splati(r.x1 - r.x0);
@@ -607,8 +612,9 @@ uint32_t rasterizeDeferredQuarter(const TriangleRecord& t, TileContext& tile, co
     for (int k = 0; k < 3; ++k) ev[k] += step2[k];
     const size_t li = size_t(y - tile.rect.y0) * TILE_SIZE + size_t(r.x0 - tile.rect.x0);
     const float zRow = float(zX + t.depth[2] * double(y - t.originY));
-    // (+0: the centre's depth offset, as in the other paths.)
-    const vf8 z = simd::vmin(simd::vmax(splat(zRow) + zStep + splat(0.0f), zMin), zMax);
+    // (No centre offset to add: the other paths' +0 there makes no difference after the clamp,
+    // whose vmax turns a -0 into its bound either way.)
+    const vf8 z = simd::vmin(simd::vmax(splat(zRow) + zStep, zMin), zMax);
     // Two rows of four: gather the halves, test, write them back (whether or not a lane is
     // covered or passes, as the other paths: then the same values; a branch on it mispredicts).
     // (Without a second row, lanes 4-7 read +inf depths: they never pass, and are not stored.)
@@ -678,9 +684,6 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
     }
     return b;
   };
-  auto edgeAt = [&](int x, int y, int k) {
-    return t.edgeC[k] + int64_t(x - t.originX) * t.edgeA[k] + int64_t(y - t.originY) * t.edgeB[k];
-  };
 
   // Lane j's edge offset j * A_k in 32 bits (wrapping arithmetic: only used where it fits), and
   // the row step, for the paths eight lanes wide (the four-wide path above steps two rows).
@@ -692,7 +695,8 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
   if (t.small && r.x1 - r.x0 <= simd::LANES) {
     // At most eight pixels wide (most of a detailed model): one lane run per row across its box.
     vi8 ev[3];
-    for (int k = 0; k < 3; ++k) ev[k] = splati(int32_t(edgeAt(r.x0, r.y0, k) + sampleOffset[k])) + laneA[k];
+    for (int k = 0; k < 3; ++k)
+      ev[k] = splati(int32_t(edgeAtPixel(t, r.x0, r.y0, k) + sampleOffset[k])) + laneA[k];
     const vi8 valid = laneI < splati(r.x1 - r.x0);
     const double zX = t.depth[0] + t.depth[1] * double(r.x0 - t.originX);
     size_t li = size_t(r.y0 - tile.rect.y0) * TILE_SIZE + size_t(r.x0 - tile.rect.x0);
@@ -717,7 +721,7 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
     for (int j = 0; j < runs; ++j) {
       const int bx = bx0 + j * simd::LANES;
       for (int k = 0; k < 3; ++k)
-        ev[j][k] = splati(int32_t(edgeAt(bx, r.y0, k) + sampleOffset[k])) + laneA[k];
+        ev[j][k] = splati(int32_t(edgeAtPixel(t, bx, r.y0, k) + sampleOffset[k])) + laneA[k];
       valid[j] = (laneI >= splati(r.x0 - bx)) & (laneI < splati(r.x1 - bx));
       zX[j] = t.depth[0] + t.depth[1] * double(bx - t.originX);
     }
@@ -747,7 +751,7 @@ uint32_t rasterizeDeferred(const TriangleRecord& t, TileContext& tile, const Pix
   vl4 eRow = {0, 0, 0, 0}, hiOff = {0, 0, 0, 0}, loOff = {0, 0, 0, 0}, blockStepX = {0, 0, 0, 0},
       blockStepY = {0, 0, 0, 0};
   for (int k = 0; k < 3; ++k) {
-    eRow[k] = edgeAt(blockX0, blockY0, k);
+    eRow[k] = edgeAtPixel(t, blockX0, blockY0, k);
     const int64_t ax = t.edgeA[k] * (BLOCK_SIZE - 1), by = t.edgeB[k] * (BLOCK_SIZE - 1);
     hiOff[k] = (ax > 0 ? ax : 0) + (by > 0 ? by : 0) + reachTerm[k];
     loOff[k] = (ax < 0 ? ax : 0) + (by < 0 ? by : 0) - reachTerm[k];
