@@ -53,6 +53,13 @@ inline simd::vi8 encode8(simd::vf8 x) noexcept {
 
 }  // namespace srgb_detail
 
+// packSrgba8x8 (below) for eight pixels of one alpha, given as its packed bits: packSrgba8's
+// (Srgb.h, bit-identical to packSrgba8x8) top byte.
+inline simd::vu8 packSrgb8x8(const simd::vf8 rgb[3], uint32_t alphaBits) noexcept {
+  return (simd::vu8)(srgb_detail::encode8(rgb[0]) | (srgb_detail::encode8(rgb[1]) << 8) |
+                     (srgb_detail::encode8(rgb[2]) << 16)) | alphaBits;
+}
+
 // packSrgba8 (Srgb.h) for eight pixels (r, g, b, a vectors): bit-identical to the scalar
 // function (one gather per channel with AVX2, a table walk otherwise). Inline: it runs once per
 // eight shaded pixels, whose colour vectors stay in registers.
@@ -61,15 +68,7 @@ inline simd::vu8 packSrgba8x8(const simd::vf8 rgba[4]) noexcept {
   const simd::vf8 a = simd::vmin(simd::vmax(rgba[3], splat(0.0f)), splat(1.0f));
   // NaN alpha: vmax(NaN, 0) keeps 0 (the comparison fails), like the scalar clamp.
   const simd::vi8 alpha = __builtin_convertvector(a * splat(255.0f) + splat(0.5f), simd::vi8);
-  return (simd::vu8)(srgb_detail::encode8(rgba[0]) | (srgb_detail::encode8(rgba[1]) << 8) |
-                     (srgb_detail::encode8(rgba[2]) << 16) | (alpha << 24));
-}
-
-// packSrgba8x8 for eight pixels of one alpha, given as its packed bits: packSrgba8's (Srgb.h,
-// bit-identical to packSrgba8x8) top byte.
-inline simd::vu8 packSrgb8x8(const simd::vf8 rgb[3], uint32_t alphaBits) noexcept {
-  return (simd::vu8)(srgb_detail::encode8(rgb[0]) | (srgb_detail::encode8(rgb[1]) << 8) |
-                     (srgb_detail::encode8(rgb[2]) << 16)) | alphaBits;
+  return packSrgb8x8(rgba, 0u) | (simd::vu8)(alpha << 24);
 }
 
 }  // namespace cavern::raster
